@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.20)
+project(soilbin VERSION 0.1.0 LANGUAGES CXX)
+
+# Release by default: DEM is useless unoptimised.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SOILBIN_NATIVE "Tune for this CPU (-march=native)" OFF)
+option(SOILBIN_TESTS "Build the test suite" ON)
+option(SOILBIN_BENCH "Build the benchmarks" ON)
+
+find_package(OpenMP REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(toml11 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(SOILBIN_NATIVE)
+  add_compile_options(-march=native)
+endif()
+# Bitwise reproducibility: no contraction of a*b+c into FMA behind our back,
+# so that every build on this machine gives the same bytes.
+add_compile_options(-ffp-contract=off)
+
+add_subdirectory(sim)
+add_subdirectory(app)
+if(SOILBIN_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SOILBIN_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,30 @@
+// The soilbin command line: reads scene files and hands them to sim, geometry and render.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "app/commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"soilbin: a DEM virtual soil bin for tillage tools"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "soilbin 0.1.0");
+
+  soilbin::BedOptions bed;
+  CLI::App* bed_cmd = app.add_subcommand("bed", "build (or reuse from the cache) the settled, bonded bed of a scene");
+  bed_cmd->add_option("scene", bed.scene, "scene file (TOML)")->required()->check(CLI::ExistingFile);
+  bed_cmd->add_option("--out", bed.out, "output folder for summary.json");
+  bed_cmd->add_option("--threads", bed.threads, "OpenMP threads (results do not depend on it)")->check(CLI::Range(1, 1024));
+  bed_cmd->add_flag("--json", bed.json, "print the summary as JSON on stdout");
+  bed_cmd->add_flag("--rebuild", bed.rebuild, "build the bed even if a cached one exists");
+  bed_cmd->add_flag("--quiet", bed.quiet, "no progress output");
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (bed_cmd->parsed()) return soilbin::run_bed_command(bed);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "soilbin: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,204 @@
+#include "app/scene.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+#include <toml.hpp>
+
+#include "sim/bed_builder.hpp"
+
+namespace soilbin {
+
+namespace {
+
+// A view of one TOML table that remembers which keys were read, so that anything left
+// over can be reported as unknown.
+class Table {
+ public:
+  Table(const toml::value* v, std::string name) : v_(v), name_(std::move(name)) {
+    if (v_ && !v_->is_table()) fail(*v_, "[" + name_ + "] must be a table", "expected a table here");
+  }
+
+  bool has(const std::string& key) const { return v_ && v_->as_table().count(key) != 0; }
+
+  double number(const std::string& key, double fallback, double lo, double hi) {
+    const toml::value* x = take(key);
+    if (!x) return fallback;
+    double value;
+    if (x->is_floating()) value = x->as_floating();
+    else if (x->is_integer()) value = static_cast<double>(x->as_integer());
+    else fail(*x, "key '" + where(key) + "' must be a number", "found " + type_name(*x));
+    if (!std::isfinite(value) || value < lo || value > hi) {
+      std::ostringstream msg;
+      msg << "key '" << where(key) << "' = " << value << " is out of range [" << lo << ", " << hi << "]";
+      fail(*x, msg.str(), "out of range");
+    }
+    return value;
+  }
+
+  long long integer(const std::string& key, long long fallback, long long lo, long long hi) {
+    const toml::value* x = take(key);
+    if (!x) return fallback;
+    if (!x->is_integer()) fail(*x, "key '" + where(key) + "' must be an integer", "found " + type_name(*x));
+    const long long value = x->as_integer();
+    if (value < lo || value > hi)
+      fail(*x, "key '" + where(key) + "' = " + std::to_string(value) + " is out of range [" + std::to_string(lo) +
+                   ", " + std::to_string(hi) + "]", "out of range");
+    return value;
+  }
+
+  bool boolean(const std::string& key, bool fallback) {
+    const toml::value* x = take(key);
+    if (!x) return fallback;
+    if (!x->is_boolean()) fail(*x, "key '" + where(key) + "' must be true or false", "found " + type_name(*x));
+    return x->as_boolean();
+  }
+
+  std::string text(const std::string& key, const std::string& fallback) {
+    const toml::value* x = take(key);
+    if (!x) return fallback;
+    if (!x->is_string()) fail(*x, "key '" + where(key) + "' must be a string", "found " + type_name(*x));
+    return x->as_string().str;
+  }
+
+  Table table(const std::string& key) {
+    const toml::value* x = take(key);
+    return Table(x, name_.empty() ? key : name_ + "." + key);
+  }
+
+  // Every key not read is an error.
+  void finish() const {
+    if (!v_) return;
+    for (const auto& kv : v_->as_table())
+      if (!used_.count(kv.first)) {
+        std::string known;
+        for (const auto& k : used_) known += (known.empty() ? "" : ", ") + k;
+        fail(kv.second, "unknown key '" + where(kv.first) + "'",
+             known.empty() ? "not a soilbin key" : "known keys here: " + known);
+      }
+  }
+
+  const toml::value* value() const { return v_; }
+  const toml::value* raw(const std::string& key) const {
+    return has(key) ? &v_->as_table().at(key) : nullptr;
+  }
+
+  [[noreturn]] static void fail(const toml::value& at, const std::string& what, const std::string& hint) {
+    throw SceneError(toml::format_error("[error] " + what, at, hint));
+  }
+
+ private:
+  const toml::value* take(const std::string& key) {
+    used_.insert(key);
+    if (!v_) return nullptr;
+    const auto& t = v_->as_table();
+    const auto it = t.find(key);
+    return it == t.end() ? nullptr : &it->second;
+  }
+  std::string where(const std::string& key) const { return name_.empty() ? key : name_ + "." + key; }
+  static std::string type_name(const toml::value& x) {
+    std::ostringstream o;
+    o << x.type();
+    return o.str();
+  }
+
+  const toml::value* v_;
+  std::string name_;
+  std::set<std::string> used_;
+};
+
+constexpr double kBig = std::numeric_limits<double>::max();
+
+}  // namespace
+
+Scene load_scene(const std::string& path) {
+  {
+    std::ifstream probe(path);
+    if (!probe) throw SceneError("[error] scene " + path + ": cannot open the file");
+  }
+  toml::value root;
+  try {
+    root = toml::parse(path);
+  } catch (const toml::exception& e) {
+    throw SceneError(std::string("scene ") + path + " is not valid TOML:\n" + e.what());
+  }
+  Scene s;
+  s.file = path;
+  Table top(&root, "");
+  s.name = top.text("name", path);
+
+  Table bin = top.table("bin");
+  s.bed.bin.length = bin.number("length", 1.5, 1e-3, 1e3);
+  s.bed.bin.width = bin.number("width", 1.2, 1e-3, 1e3);
+  s.bed.bin.wall_height = bin.number("wall_height", 0.8, 1e-3, 1e3);
+  Table walls = bin.table("walls");
+  s.bed.bin.wall_material.kn = walls.number("kn", 1e9, 1e-6, kBig);
+  s.bed.bin.wall_material.ks = walls.number("ks", 1e9, 0.0, kBig);
+  s.bed.bin.wall_material.friction = walls.number("friction", 0.5, 0.0, 10.0);
+  walls.finish();
+  bin.finish();
+
+  Table bed = top.table("bed");
+  s.bed.height = bed.number("height", 0.5, 1e-3, 1e3);
+  s.bed.particles = static_cast<std::size_t>(bed.integer("particles", bed.has("porosity") ? 0 : 136612, 0, 100000000));
+  s.bed.porosity = bed.number("porosity", 0.0, 0.0, 0.99);
+  if (bed.has("particles") && bed.has("porosity"))
+    Table::fail(*bed.raw("porosity"), "give either [bed] particles or [bed] porosity, not both", "remove one");
+  s.bed.seed = static_cast<std::uint64_t>(bed.integer("seed", 1, 0, std::numeric_limits<long long>::max()));
+  s.bed.bonds = bed.boolean("bonds", true);
+  s.bed.bond_gap = bed.number("bond_gap", 0.0, 0.0, 1.0);
+  Table making = bed.table("making");
+  s.bed.start_fraction = making.number("start_fraction", 0.20, 0.01, 0.30);
+  s.bed.expand_steps = static_cast<std::uint64_t>(making.integer("expand_steps", 3000, 1, 100000000));
+  s.bed.expand_ratio = making.number("expand_ratio", 1e-3, 1e-9, 1.0);
+  s.bed.settle_ratio = making.number("settle_ratio", 1e-4, 1e-9, 1.0);
+  s.bed.max_settle_steps = static_cast<std::uint64_t>(making.integer("max_settle_steps", 40000, 1, 100000000));
+  s.bed.check_every = static_cast<std::uint64_t>(making.integer("check_every", 100, 1, 1000000));
+  making.finish();
+  bed.finish();
+
+  Table particles = top.table("particles");
+  s.bed.diameter = particles.number("diameter", 0.02, 1e-6, 10.0);
+  s.bed.diameter_spread = particles.number("diameter_spread", 0.0, 0.0, 0.5);
+  s.bed.material.density = particles.number("density", 2760.0, 1e-3, 1e6);
+  s.bed.material.kn = particles.number("kn", 1.1e4, 1e-6, kBig);
+  s.bed.material.ks = particles.number("ks", s.bed.material.kn, 0.0, kBig);
+  s.bed.material.friction = particles.number("friction", 0.5, 0.0, 10.0);
+  particles.finish();
+  if (s.bed.diameter >= std::min({s.bed.bin.length, s.bed.bin.width, s.bed.height}))
+    Table::fail(*top.table("particles").raw("diameter"), "particle diameter does not fit in the bin",
+                "smaller than the bin's length, width and the bed height");
+
+  Table bond = top.table("bond");
+  s.model.bond.kn = bond.number("kn", 4e5, 0.0, kBig);
+  s.model.bond.ks = bond.number("ks", 4e5, 0.0, kBig);
+  s.model.bond.normal_strength = bond.number("normal_strength", 2e4, 0.0, kBig);
+  s.model.bond.shear_strength = bond.number("shear_strength", 2e4, 0.0, kBig);
+  s.model.bond.radius_multiplier = bond.number("radius_multiplier", 1.0, 0.0, 10.0);
+  bond.finish();
+
+  Table damping = top.table("damping");
+  s.model.damping.local = damping.number("local", 0.7, 0.0, 1.0);
+  s.model.damping.viscous = damping.number("viscous", 0.5, 0.0, 1.0);
+  damping.finish();
+
+  Table solver = top.table("solver");
+  s.dt_requested = solver.number("dt", 0.0, 0.0, 1.0);
+  s.bed.dt_factor = solver.number("dt_factor", 0.2, 1e-4, 1.0);
+  s.model.neighbor_skin = solver.number("skin", 0.1, 1e-3, 2.0) * s.bed.diameter;
+  s.model.reorder_every = static_cast<int>(solver.integer("reorder_every", 20, 0, 1000000));
+  s.threads = static_cast<int>(solver.integer("threads", 0, 0, 1024));
+  solver.finish();
+
+  Table cache = top.table("cache");
+  s.cache_dir = cache.text("dir", s.cache_dir);
+  cache.finish();
+
+  top.finish();
+  s.model.walls = bin_walls(s.bed.bin);
+  return s;
+}
+
+}  // namespace soilbin

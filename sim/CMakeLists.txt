@@ -1,0 +1,18 @@
+# The DEM engine. No CGAL and no GL header may be included here.
+add_library(soilbin_sim STATIC
+  bed_builder.cpp
+  bonds.cpp
+  checkpoint.cpp
+  contact_force.cpp
+  contact_list.cpp
+  damping_integrate.cpp
+  gather.cpp
+  measure.cpp
+  neighbor_grid.cpp
+  renumber.cpp
+  timestep.cpp
+  walls.cpp
+  world.cpp
+)
+target_include_directories(soilbin_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(soilbin_sim PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)

@@ -1,0 +1,235 @@
+#include "sim/bed_builder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+#include "sim/measure.hpp"
+#include "sim/timestep.hpp"
+
+namespace soilbin {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+// Bump when the procedure changes, so that cached beds made the old way are not reused.
+constexpr int kBedAlgorithmVersion = 1;
+
+double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+// Random sequential addition: each sphere at a uniformly random free place.
+void random_fill(const BedSpec& spec, const std::vector<double>& radii, std::mt19937_64& rng, Particles& out) {
+  const double L = spec.bin.length, W = spec.bin.width, H = spec.height;
+  double rmax = 0.0;
+  for (double r : radii) rmax = std::max(rmax, r);
+  const double cell = 2.0 * rmax;
+  const long nx = std::max(1L, static_cast<long>(L / cell)), ny = std::max(1L, static_cast<long>(W / cell)),
+             nz = std::max(1L, static_cast<long>(H / cell));
+  const double cx = L / nx, cy = W / ny, cz = H / nz;  // cells at least 2 rmax wide
+  std::vector<std::vector<Index>> cells(static_cast<std::size_t>(nx * ny * nz));
+  auto cell_index = [&](long x, long y, long z) { return static_cast<std::size_t>((z * ny + y) * nx + x); };
+  std::vector<Vec3> placed;
+  placed.reserve(radii.size());
+  for (std::size_t k = 0; k < radii.size(); ++k) {
+    const double r = radii[k];
+    bool done = false;
+    for (int attempt = 0; attempt < 10000 && !done; ++attempt) {
+      const Vec3 x(r + (L - 2 * r) * uniform01(rng), -0.5 * W + r + (W - 2 * r) * uniform01(rng),
+                   r + (H - 2 * r) * uniform01(rng));
+      const long ix = std::min(nx - 1, static_cast<long>(x.x() / cx));
+      const long iy = std::min(ny - 1, static_cast<long>((x.y() + 0.5 * W) / cy));
+      const long iz = std::min(nz - 1, static_cast<long>(x.z() / cz));
+      bool free = true;
+      for (long z = std::max(0L, iz - 1); z <= std::min(nz - 1, iz + 1) && free; ++z)
+        for (long y = std::max(0L, iy - 1); y <= std::min(ny - 1, iy + 1) && free; ++y)
+          for (long xx = std::max(0L, ix - 1); xx <= std::min(nx - 1, ix + 1) && free; ++xx)
+            for (Index o : cells[cell_index(xx, y, z)]) {
+              const double reach = r + radii[o];
+              if ((placed[o] - x).squaredNorm() < reach * reach) {
+                free = false;
+                break;
+              }
+            }
+      if (!free) continue;
+      cells[cell_index(ix, iy, iz)].push_back(static_cast<Index>(k));
+      placed.push_back(x);
+      done = true;
+    }
+    if (!done)
+      throw std::runtime_error("bed: could not place particle " + std::to_string(k) + " of " +
+                               std::to_string(radii.size()) + " in the random fill; lower [bed] start_fraction");
+  }
+  for (std::size_t k = 0; k < placed.size(); ++k) out.position[k] = out.start[k] = placed[k];
+}
+
+// Steps until the solve ratio drops below `target` or the budget is spent; returns the ratio.
+double settle(const Model& model, Data& d, double target, std::uint64_t budget, std::uint64_t check_every,
+              const std::string& phase, const BedProgress& progress, std::uint64_t& steps, bool& converged) {
+  double ratio = 1.0;
+  converged = false;
+  for (std::uint64_t s = 1; s <= budget; ++s) {
+    step(model, d);
+    ++steps;
+    if (s % check_every == 0 || s == budget) {
+      ratio = solve_ratio(d);
+      if (progress) progress(phase, s, budget, ratio);
+      if (ratio < target) {
+        converged = true;
+        break;
+      }
+    }
+  }
+  return ratio;
+}
+
+}  // namespace
+
+std::vector<Wall> bin_walls(const BinSpec& bin) {
+  auto wall = [&](const char* name, Vec3 n, double offset) {
+    Wall w = bin.wall_material;
+    w.name = name;
+    w.normal = n;
+    w.offset = offset;
+    return w;
+  };
+  return {wall("floor", Vec3::UnitZ(), 0.0), wall("back", Vec3::UnitX(), 0.0),
+          wall("front", -Vec3::UnitX(), -bin.length), wall("right", Vec3::UnitY(), -0.5 * bin.width),
+          wall("left", -Vec3::UnitY(), -0.5 * bin.width)};
+}
+
+std::string bed_cache_text(const BedSpec& s, const Model& m) {
+  std::ostringstream o;
+  o.precision(17);
+  o << "algorithm=" << kBedAlgorithmVersion << "\n"
+    << "bin=" << s.bin.length << "," << s.bin.width << "," << s.bin.wall_height << "\n"
+    << "height=" << s.height << "\ndiameter=" << s.diameter << "," << s.diameter_spread << "\n"
+    << "particles=" << s.particles << "\nporosity=" << s.porosity << "\n"
+    << "material=" << s.material.density << "," << s.material.kn << "," << s.material.ks << ","
+    << s.material.friction << "\nseed=" << s.seed << "\nbonds=" << s.bonds << "," << s.bond_gap << "\n"
+    << "making=" << s.start_fraction << "," << s.expand_steps << "," << s.expand_ratio << "," << s.settle_ratio
+    << "," << s.max_settle_steps << "," << s.check_every << "," << s.dt_factor << "\n"
+    << "gravity=" << m.gravity.x() << "," << m.gravity.y() << "," << m.gravity.z() << "\n"
+    << "damping=" << m.damping.local << "," << m.damping.viscous << "\n"
+    << "bond=" << m.bond.kn << "," << m.bond.ks << "," << m.bond.normal_strength << ","
+    << m.bond.shear_strength << "," << m.bond.radius_multiplier << "\n"
+    << "lists=" << m.neighbor_skin << "," << m.reorder_every << "\n";
+  for (const Wall& w : m.walls)
+    o << "wall=" << w.name << "," << w.normal.x() << "," << w.normal.y() << "," << w.normal.z() << ","
+      << w.offset << "," << w.kn << "," << w.ks << "," << w.friction << "," << w.enabled << "\n";
+  return o.str();
+}
+
+BedReport describe_bed(const BedSpec& spec, const Model& model, const Data& d) {
+  BedReport r;
+  const double volume = spec.bin.length * spec.bin.width * spec.height;
+  r.particles = d.particles.size();
+  r.porosity = 1.0 - solid_volume(d) / volume;
+  r.bulk_density = total_mass(d) / volume;
+  r.coordination = coordination_number(model, d);
+  r.bonds = intact_bonds(d);
+  r.top = top_of_bed(d);
+  return r;
+}
+
+BedReport build_bed(const BedSpec& spec, Model& model, Data& d, const BedProgress& progress) {
+  const double L = spec.bin.length, W = spec.bin.width, H = spec.height;
+  const double volume = L * W * H;
+  const double mean_r = 0.5 * spec.diameter;
+  if (!(mean_r > 0.0) || 2.0 * mean_r * (1.0 + spec.diameter_spread) >= std::min({L, W, H}))
+    throw std::invalid_argument("bed: particle diameter must be positive and smaller than the bin");
+  std::size_t n = spec.particles;
+  if (n == 0) {
+    if (!(spec.porosity > 0.0 && spec.porosity < 1.0))
+      throw std::invalid_argument("bed: give a particle count or a porosity in (0, 1)");
+    const double mean_volume = 4.0 / 3.0 * kPi * mean_r * mean_r * mean_r *
+                               (1.0 + spec.diameter_spread * spec.diameter_spread);  // E[(1+s u)^3], u in [-1,1]
+    n = static_cast<std::size_t>(std::llround((1.0 - spec.porosity) * volume / mean_volume));
+  }
+
+  std::mt19937_64 rng(spec.seed);
+  std::vector<double> radii(n);
+  double solid = 0.0;
+  for (double& r : radii) {
+    r = mean_r * (1.0 + spec.diameter_spread * (2.0 * uniform01(rng) - 1.0));
+    solid += 4.0 / 3.0 * kPi * r * r * r;
+  }
+  const double fraction = solid / volume;
+  if (fraction > 0.70)
+    throw std::invalid_argument("bed: " + std::to_string(n) + " particles would fill " +
+                                std::to_string(fraction) + " of the bed's volume; random packings stop near 0.64");
+  const double start_scale = std::min(1.0, std::cbrt(spec.start_fraction / fraction));
+
+  d = Data{};
+  Particles& p = d.particles;
+  for (std::size_t k = 0; k < n; ++k)
+    p.add(Vec3::Zero(), radii[k], spec.material.density, spec.material.kn, spec.material.ks, 0.0);
+  std::vector<double> small(radii);
+  for (double& r : small) r *= start_scale;
+  random_fill(spec, small, rng, p);
+  p.radius = small;
+
+  BedReport report;
+  // Phase 1: frictionless expansion under a lid at the bed height, no gravity.
+  Model expand = model;
+  expand.gravity = Vec3::Zero();
+  {
+    Wall lid = spec.bin.wall_material;
+    lid.name = "lid";
+    lid.normal = -Vec3::UnitZ();
+    lid.offset = -H;
+    expand.walls.push_back(lid);
+  }
+  choose_time_step(expand, d, spec.dt_factor, 0.0);
+  report.dt = expand.dt;
+  for (std::uint64_t s = 1; s <= spec.expand_steps; ++s) {
+    const double scale = start_scale + (1.0 - start_scale) * static_cast<double>(s) / spec.expand_steps;
+    for (std::size_t k = 0; k < n; ++k) p.radius[k] = radii[k] * scale;
+    step(expand, d);
+    ++report.steps;
+    if (progress && (s % spec.check_every == 0 || s == spec.expand_steps))
+      progress("expand", s, spec.expand_steps, solve_ratio(d));
+  }
+  bool converged = false;
+  settle(expand, d, spec.expand_ratio, spec.max_settle_steps, spec.check_every, "relax", progress, report.steps,
+         converged);
+
+  // Phase 2: lid off, real friction, gravity on.
+  for (std::size_t k = 0; k < n; ++k) p.friction[k] = spec.material.friction;
+  model.dt = expand.dt;
+  d.lists_stale = true;
+  report.final_ratio = settle(model, d, spec.settle_ratio, spec.max_settle_steps, spec.check_every, "settle",
+                              progress, report.steps, converged);
+
+  // Phase 3: trim whatever sits above the bed height, settle again if anything went.
+  std::vector<unsigned char> doomed(p.size(), 0);
+  for (std::size_t k = 0; k < p.size(); ++k) doomed[k] = p.position[k].z() > H;
+  report.trimmed = static_cast<std::size_t>(std::count(doomed.begin(), doomed.end(), 1));
+  if (report.trimmed > 0) {
+    remove_particles(d, doomed);
+    report.final_ratio = settle(model, d, spec.settle_ratio, spec.max_settle_steps, spec.check_every, "resettle",
+                                progress, report.steps, converged);
+  }
+  report.converged = converged;
+
+  // Phase 4: bonds between touching pairs (within the gap tolerance).
+  update_neighbors(model, d);
+  if (spec.bonds) install_bonds(model, d, spec.bond_gap);
+
+  d.particles.start = d.particles.position;
+  d.time = 0.0;
+  d.step = 0;
+  choose_time_step(model, d, spec.dt_factor, 0.0);
+  const BedReport shape = describe_bed(spec, model, d);
+  report.particles = shape.particles;
+  report.porosity = shape.porosity;
+  report.bulk_density = shape.bulk_density;
+  report.coordination = shape.coordination;
+  report.bonds = shape.bonds;
+  report.top = shape.top;
+  return report;
+}
+
+}  // namespace soilbin

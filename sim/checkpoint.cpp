@@ -1,0 +1,186 @@
+#include "sim/checkpoint.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+#include <type_traits>
+
+#include "sim/hash.hpp"
+
+namespace soilbin {
+
+namespace {
+
+constexpr char kMagic[8] = {'S', 'O', 'I', 'L', 'B', 'I', 'N', '\x1a'};
+
+class Writer {
+ public:
+  template <class T>
+  void put(const T& v) {
+    static_assert(std::is_trivially_copyable<T>::value, "plain data only");
+    const char* c = reinterpret_cast<const char*>(&v);
+    bytes_.insert(bytes_.end(), c, c + sizeof(T));
+  }
+  template <class T>
+  void put_vector(const std::vector<T>& v) {
+    put<std::uint64_t>(v.size());
+    const char* c = reinterpret_cast<const char*>(v.data());
+    bytes_.insert(bytes_.end(), c, c + v.size() * sizeof(T));
+  }
+  std::string& bytes() { return bytes_; }
+
+ private:
+  std::string bytes_;
+};
+
+class Reader {
+ public:
+  Reader(const std::string& bytes, std::size_t at, std::size_t end, const std::string& path)
+      : bytes_(bytes), at_(at), end_(end), path_(path) {}
+  template <class T>
+  T get() {
+    need(sizeof(T));
+    T v;
+    std::memcpy(&v, bytes_.data() + at_, sizeof(T));
+    at_ += sizeof(T);
+    return v;
+  }
+  template <class T>
+  void get_vector(std::vector<T>& v) {
+    const auto n = get<std::uint64_t>();
+    if (n > (end_ - at_) / sizeof(T)) fail("a section is longer than the file");
+    v.resize(n);
+    std::memcpy(static_cast<void*>(v.data()), bytes_.data() + at_, n * sizeof(T));
+    at_ += n * sizeof(T);
+  }
+  [[noreturn]] void fail(const std::string& why) const {
+    throw std::runtime_error("checkpoint " + path_ + ": " + why);
+  }
+
+ private:
+  void need(std::size_t n) const {
+    if (end_ - at_ < n) fail("truncated");
+  }
+  const std::string& bytes_;
+  std::size_t at_, end_;
+  const std::string& path_;
+};
+
+template <class T>
+std::size_t count_of(const std::vector<T>& v) { return v.size(); }
+
+}  // namespace
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
+  FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f) throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
+  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0 &&
+                  ::fsync(fileno(f)) == 0;
+  std::fclose(f);
+  if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+  }
+}
+
+void save_checkpoint(const std::string& path, const Data& d, std::uint64_t model_key) {
+  Writer w;
+  w.put(d.step);
+  w.put(d.time);
+  w.put(d.list_builds);
+  const Particles& p = d.particles;
+  w.put_vector(p.position); w.put_vector(p.velocity); w.put_vector(p.spin); w.put_vector(p.start);
+  w.put_vector(p.force); w.put_vector(p.torque);
+  w.put_vector(p.radius); w.put_vector(p.inv_mass); w.put_vector(p.inv_inertia);
+  w.put_vector(p.kn); w.put_vector(p.ks); w.put_vector(p.friction); w.put_vector(p.id);
+  w.put_vector(d.pairs.i); w.put_vector(d.pairs.j); w.put_vector(d.pairs.shear);
+  w.put_vector(d.wall_contacts.particle); w.put_vector(d.wall_contacts.wall); w.put_vector(d.wall_contacts.shear);
+  const BondList& b = d.bonds;
+  w.put_vector(b.i); w.put_vector(b.j); w.put_vector(b.normal_force); w.put_vector(b.shear_force);
+  w.put_vector(b.twist_moment); w.put_vector(b.bend_moment); w.put_vector(b.intact);
+  w.put<std::uint64_t>(b.broken_total);
+  w.put_vector(d.position_at_build); w.put_vector(d.radius_at_build);
+  w.put<std::uint8_t>(d.lists_stale ? 1 : 0);
+
+  std::string file(kMagic, sizeof kMagic);
+  Writer head;
+  head.put(kCheckpointVersion);
+  head.put<std::uint32_t>(0);
+  head.put(model_key);
+  head.put<std::uint64_t>(w.bytes().size());
+  file += head.bytes();
+  file += w.bytes();
+  Writer tail;
+  tail.put(fnv1a(w.bytes().data(), w.bytes().size()));
+  file += tail.bytes();
+  write_file_atomically(path, file);
+}
+
+Data load_checkpoint(const std::string& path, std::uint64_t model_key) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("checkpoint " + path + ": cannot open");
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t header = sizeof kMagic + 4 + 4 + 8 + 8;
+  Reader top(bytes, 0, bytes.size(), path);
+  if (bytes.size() < header + 8 || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
+    top.fail("not a soilbin checkpoint (bad magic or too short)");
+  Reader h(bytes, sizeof kMagic, header, path);
+  const auto version = h.get<std::uint32_t>();
+  h.get<std::uint32_t>();
+  const auto key = h.get<std::uint64_t>();
+  const auto payload = h.get<std::uint64_t>();
+  if (version != kCheckpointVersion)
+    top.fail("format version " + std::to_string(version) + ", this build reads version " +
+             std::to_string(kCheckpointVersion));
+  if (payload != bytes.size() - header - 8) top.fail("truncated or padded (payload size does not match)");
+  std::uint64_t stored_sum;
+  std::memcpy(&stored_sum, bytes.data() + header + payload, 8);
+  if (stored_sum != fnv1a(bytes.data() + header, payload)) top.fail("checksum mismatch: the file is corrupt");
+  if (model_key != 0 && key != model_key)
+    top.fail("written for another model (key " + hex64(key) + ", expected " + hex64(model_key) + ")");
+
+  Reader r(bytes, header, header + payload, path);
+  Data d;
+  d.step = r.get<std::uint64_t>();
+  d.time = r.get<double>();
+  d.list_builds = r.get<std::uint64_t>();
+  Particles& p = d.particles;
+  r.get_vector(p.position); r.get_vector(p.velocity); r.get_vector(p.spin); r.get_vector(p.start);
+  r.get_vector(p.force); r.get_vector(p.torque);
+  r.get_vector(p.radius); r.get_vector(p.inv_mass); r.get_vector(p.inv_inertia);
+  r.get_vector(p.kn); r.get_vector(p.ks); r.get_vector(p.friction); r.get_vector(p.id);
+  r.get_vector(d.pairs.i); r.get_vector(d.pairs.j); r.get_vector(d.pairs.shear);
+  d.pairs.resize(d.pairs.i.size());
+  r.get_vector(d.wall_contacts.particle); r.get_vector(d.wall_contacts.wall); r.get_vector(d.wall_contacts.shear);
+  d.wall_contacts.resize(d.wall_contacts.particle.size());
+  BondList& b = d.bonds;
+  r.get_vector(b.i); r.get_vector(b.j); r.get_vector(b.normal_force); r.get_vector(b.shear_force);
+  r.get_vector(b.twist_moment); r.get_vector(b.bend_moment); r.get_vector(b.intact);
+  b.broken_total = r.get<std::uint64_t>();
+  b.resize(b.i.size());
+  r.get_vector(d.position_at_build); r.get_vector(d.radius_at_build);
+  d.lists_stale = r.get<std::uint8_t>() != 0;
+
+  const std::size_t n = p.size();
+  for (const std::size_t m : {count_of(p.velocity), count_of(p.spin), count_of(p.start), count_of(p.force), count_of(p.torque), count_of(p.radius),
+                              count_of(p.inv_mass), count_of(p.inv_inertia), count_of(p.kn), count_of(p.ks),
+                              count_of(p.friction), count_of(p.id)})
+    if (m != n) r.fail("particle sections disagree in length");
+  for (std::size_t k = 0; k < d.pairs.size(); ++k)
+    if (d.pairs.i[k] >= n || d.pairs.j[k] >= n) r.fail("a contact names a particle that does not exist");
+  for (std::size_t k = 0; k < d.wall_contacts.size(); ++k)
+    if (d.wall_contacts.particle[k] >= n) r.fail("a wall contact names a particle that does not exist");
+  for (std::size_t k = 0; k < b.size(); ++k)
+    if (b.i[k] >= n || b.j[k] >= n) r.fail("a bond names a particle that does not exist");
+  d.pair_incidence.build(n, d.pairs.i, d.pairs.j);
+  d.wall_incidence.build_one_sided(n, d.wall_contacts.particle);
+  d.bond_incidence.build(n, b.i, b.j);
+  return d;
+}
+
+}  // namespace soilbin

@@ -1,0 +1,82 @@
+#pragma once
+// Interaction lists and their history: candidate particle pairs (the Verlet list),
+// particle-wall contacts, parallel bonds, and the per-particle incidence used to sum
+// pair results in a fixed order (deterministic for any thread count).
+#include <vector>
+
+#include "sim/vec.hpp"
+
+namespace soilbin {
+
+// Result slot of one interaction, written by exactly one thread.
+struct PairResult {
+  Vec3 force_on_i = Vec3::Zero();   // the other side feels -force_on_i
+  Vec3 torque_on_i = Vec3::Zero();
+  Vec3 torque_on_j = Vec3::Zero();
+};
+
+// Candidate pairs i < j within r_i + r_j + skin, sorted by (i, j); carries shear history.
+struct PairList {
+  std::vector<Index> i, j;
+  std::vector<Vec3> shear;          // stored shear spring force acting on i
+  std::vector<double> normal_force; // spring normal force this step (0 if not touching)
+  std::vector<PairResult> result;
+
+  std::size_t size() const { return i.size(); }
+  void resize(std::size_t n) {
+    i.resize(n); j.resize(n); shear.resize(n, Vec3::Zero());
+    normal_force.resize(n, 0.0); result.resize(n);
+  }
+  void clear() { resize(0); }
+};
+
+// Particle-wall candidates within r + skin, sorted by (particle, wall).
+struct WallContactList {
+  std::vector<Index> particle;
+  std::vector<Index> wall;
+  std::vector<Vec3> shear;
+  std::vector<double> normal_force;
+  std::vector<PairResult> result;   // torque_on_j unused
+
+  std::size_t size() const { return particle.size(); }
+  void resize(std::size_t n) {
+    particle.resize(n); wall.resize(n); shear.resize(n, Vec3::Zero());
+    normal_force.resize(n, 0.0); result.resize(n);
+  }
+};
+
+// Parallel bonds. Order is fixed at installation (and kept through reordering);
+// a broken bond is dropped at the next list rebuild and never comes back.
+struct BondList {
+  std::vector<Index> i, j;
+  std::vector<double> normal_force;   // compression positive
+  std::vector<Vec3> shear_force;      // acting on i
+  std::vector<double> twist_moment;   // on i, along n (i -> j)
+  std::vector<Vec3> bend_moment;      // on i
+  std::vector<unsigned char> intact;
+  std::vector<PairResult> result;
+  std::size_t broken_total = 0;       // bonds broken since installation
+
+  std::size_t size() const { return i.size(); }
+  void resize(std::size_t n) {
+    i.resize(n); j.resize(n); normal_force.resize(n, 0.0); shear_force.resize(n, Vec3::Zero());
+    twist_moment.resize(n, 0.0); bend_moment.resize(n, Vec3::Zero()); intact.resize(n, 1);
+    result.resize(n);
+  }
+};
+
+// Compressed rows: for particle p, entries[offset[p] .. offset[p+1]) name the
+// interactions it takes part in, in increasing interaction order. An entry is
+// (interaction << 1) | side, side 1 meaning the particle is the pair's j.
+struct Incidence {
+  std::vector<Index> offset;
+  std::vector<Index> entry;
+  void build(std::size_t particles, const std::vector<Index>& i, const std::vector<Index>& j);
+  void build_one_sided(std::size_t particles, const std::vector<Index>& owner);
+};
+
+// Copy shear history from `old` into `fresh` for pairs present in both (both sorted by (i, j)).
+void merge_pair_history(const PairList& old, PairList& fresh);
+void merge_wall_history(const WallContactList& old, WallContactList& fresh);
+
+}  // namespace soilbin

@@ -1,0 +1,42 @@
+// Sum every interaction's result into its particles, each particle reading its own
+// rows of the incidence in a fixed order: the same bytes for any thread count.
+#include "sim/world.hpp"
+
+namespace soilbin {
+
+namespace {
+
+inline void add_rows(const Incidence& inc, const std::vector<PairResult>& results, std::size_t p,
+                     Vec3& force, Vec3& torque) {
+  for (Index e = inc.offset[p]; e < inc.offset[p + 1]; ++e) {
+    const Index code = inc.entry[e];
+    const PairResult& r = results[code >> 1];
+    if (code & 1u) {
+      force -= r.force_on_i;
+      torque += r.torque_on_j;
+    } else {
+      force += r.force_on_i;
+      torque += r.torque_on_i;
+    }
+  }
+}
+
+}  // namespace
+
+void gather_forces(const Model& model, Data& d) {
+  Particles& p = d.particles;
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
+  const Vec3 g = model.gravity;
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
+    Vec3 f = Vec3::Zero(), t = Vec3::Zero();
+    add_rows(d.pair_incidence, d.pairs.result, k, f, t);
+    add_rows(d.bond_incidence, d.bonds.result, k, f, t);
+    add_rows(d.wall_incidence, d.wall_contacts.result, k, f, t);
+    if (p.inv_mass[k] > 0.0) f += g / p.inv_mass[k];
+    p.force[k] = f;
+    p.torque[k] = t;
+  }
+}
+
+}  // namespace soilbin

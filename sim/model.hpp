@@ -1,0 +1,56 @@
+#pragma once
+// The model: everything that does not change while a simulation runs.
+// The state that does change lives in Data (world.hpp).
+#include <string>
+#include <vector>
+
+#include "sim/vec.hpp"
+
+namespace soilbin {
+
+// A linear contact material (PFC "linear" model conventions): stiffness per particle,
+// a contact's spring is the two particles' springs in series.
+struct Material {
+  double density = 2760.0;   // kg/m3
+  double kn = 1.1e4;         // N/m, per particle
+  double ks = 1.1e4;         // N/m, per particle
+  double friction = 0.5;     // Coulomb coefficient; a contact uses the smaller of the pair
+};
+
+struct Damping {
+  double local = 0.7;        // non-viscous, per degree of freedom: Fd = -alpha |F| sign(v)
+  double viscous = 0.5;      // critical damping ratio of the normal and shear dashpots
+};
+
+// Parallel bond (Potyondy & Cundall 2004).
+struct BondParams {
+  double kn = 4e5;                // Pa/m
+  double ks = 4e5;                // Pa/m
+  double normal_strength = 2e4;   // Pa (sigma_c)
+  double shear_strength = 2e4;    // Pa (tau_c)
+  double radius_multiplier = 1.0; // lambda
+};
+
+// An infinite plane; `normal` points into the region particles may occupy.
+struct Wall {
+  std::string name;
+  Vec3 normal = Vec3::UnitZ();
+  double offset = 0.0;        // plane: normal . x = offset
+  double kn = 1e9;            // N/m, the wall's own stiffness (in series with the particle's)
+  double ks = 1e9;
+  double friction = 0.5;
+  bool enabled = true;
+  double distance(const Vec3& x) const { return normal.dot(x) - offset; }
+};
+
+struct Model {
+  Vec3 gravity = Vec3(0.0, 0.0, -9.81);
+  Damping damping;
+  BondParams bond;
+  std::vector<Wall> walls;
+  double dt = 0.0;                 // s; set by choose_time_step or by the user (checked)
+  double neighbor_skin = 0.002;    // m, Verlet list margin
+  int reorder_every = 20;          // spatial reorder every this many list rebuilds (0: never)
+};
+
+}  // namespace soilbin

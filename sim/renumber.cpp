@@ -1,0 +1,175 @@
+// Spatial reordering: particles sorted along a Morton (Z-order) curve of cells so that
+// neighbours sit close in memory. Interaction lists are renumbered to follow.
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "sim/world.hpp"
+
+namespace soilbin {
+
+namespace {
+
+std::uint64_t spread_bits(std::uint64_t v) {  // 21 bits -> every third bit
+  v &= 0x1fffff;
+  v = (v | v << 32) & 0x1f00000000ffffULL;
+  v = (v | v << 16) & 0x1f0000ff0000ffULL;
+  v = (v | v << 8) & 0x100f00f00f00f00fULL;
+  v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+  v = (v | v << 2) & 0x1249249249249249ULL;
+  return v;
+}
+
+template <class T>
+void permute(std::vector<T>& v, const std::vector<Index>& order) {
+  if (v.size() != order.size()) return;
+  std::vector<T> out(v.size());
+  for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[order[k]];
+  v.swap(out);
+}
+
+}  // namespace
+
+void reorder_spatially(Data& d) {
+  Particles& p = d.particles;
+  const std::size_t n = p.size();
+  if (n < 2) return;
+  Vec3 lo = Vec3::Constant(1e300);
+  double rmax = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    lo = lo.cwiseMin(p.position[k]);
+    rmax = std::max(rmax, p.radius[k]);
+  }
+  const double cell = 2.0 * std::max(rmax, 1e-12);
+  std::vector<std::uint64_t> key(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vec3 c = (p.position[k] - lo) / cell;
+    auto q = [](double v) { return static_cast<std::uint64_t>(std::min(std::max(v, 0.0), 2097151.0)); };
+    key[k] = spread_bits(q(c.x())) | spread_bits(q(c.y())) << 1 | spread_bits(q(c.z())) << 2;
+  }
+  std::vector<Index> order(n);  // order[new] = old
+  std::iota(order.begin(), order.end(), Index{0});
+  std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) { return key[a] < key[b]; });
+  std::vector<Index> new_of(n);  // new_of[old] = new
+  for (std::size_t k = 0; k < n; ++k) new_of[order[k]] = static_cast<Index>(k);
+
+  permute(p.position, order);
+  permute(p.velocity, order);
+  permute(p.spin, order);
+  permute(p.start, order);
+  permute(p.force, order);
+  permute(p.torque, order);
+  permute(p.radius, order);
+  permute(p.inv_mass, order);
+  permute(p.inv_inertia, order);
+  permute(p.kn, order);
+  permute(p.ks, order);
+  permute(p.friction, order);
+  permute(p.id, order);
+  permute(d.position_at_build, order);
+  permute(d.radius_at_build, order);
+
+  // Pairs keep i < j: a swapped pair's shear (force on i) changes sign.
+  PairList& pl = d.pairs;
+  std::vector<std::size_t> pair_order(pl.size());
+  for (std::size_t k = 0; k < pl.size(); ++k) {
+    Index a = new_of[pl.i[k]], b = new_of[pl.j[k]];
+    if (a > b) {
+      std::swap(a, b);
+      pl.shear[k] = -pl.shear[k];
+    }
+    pl.i[k] = a;
+    pl.j[k] = b;
+  }
+  std::iota(pair_order.begin(), pair_order.end(), std::size_t{0});
+  std::sort(pair_order.begin(), pair_order.end(), [&](std::size_t a, std::size_t b) {
+    return pl.i[a] != pl.i[b] ? pl.i[a] < pl.i[b] : pl.j[a] < pl.j[b];
+  });
+  PairList sorted;
+  sorted.resize(pl.size());
+  for (std::size_t k = 0; k < pl.size(); ++k) {
+    sorted.i[k] = pl.i[pair_order[k]];
+    sorted.j[k] = pl.j[pair_order[k]];
+    sorted.shear[k] = pl.shear[pair_order[k]];
+  }
+  pl = std::move(sorted);
+
+  WallContactList& wc = d.wall_contacts;
+  for (auto& q : wc.particle) q = new_of[q];
+  std::vector<std::size_t> wall_order(wc.size());
+  std::iota(wall_order.begin(), wall_order.end(), std::size_t{0});
+  std::sort(wall_order.begin(), wall_order.end(), [&](std::size_t a, std::size_t b) {
+    return wc.particle[a] != wc.particle[b] ? wc.particle[a] < wc.particle[b] : wc.wall[a] < wc.wall[b];
+  });
+  WallContactList wsorted;
+  wsorted.resize(wc.size());
+  for (std::size_t k = 0; k < wc.size(); ++k) {
+    wsorted.particle[k] = wc.particle[wall_order[k]];
+    wsorted.wall[k] = wc.wall[wall_order[k]];
+    wsorted.shear[k] = wc.shear[wall_order[k]];
+  }
+  wc = std::move(wsorted);
+
+  // Bonds keep their order and orientation (i stays i): only the numbers change.
+  for (auto& q : d.bonds.i) q = new_of[q];
+  for (auto& q : d.bonds.j) q = new_of[q];
+  d.lists_stale = true;
+}
+
+}  // namespace soilbin
+
+namespace soilbin {
+
+void remove_particles(Data& d, const std::vector<unsigned char>& doomed) {
+  Particles& p = d.particles;
+  const std::size_t n = p.size();
+  std::vector<Index> order;  // order[new] = old
+  const Index kGone = ~Index{0};
+  std::vector<Index> new_of(n, kGone);
+  for (std::size_t k = 0; k < n; ++k)
+    if (!doomed[k]) {
+      new_of[k] = static_cast<Index>(order.size());
+      order.push_back(static_cast<Index>(k));
+    }
+  auto keep = [&](auto& v) {
+    if (v.size() != n) return;
+    std::remove_reference_t<decltype(v)> out(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[order[k]];
+    v.swap(out);
+  };
+  keep(p.position); keep(p.velocity); keep(p.spin); keep(p.start); keep(p.force); keep(p.torque);
+  keep(p.radius); keep(p.inv_mass); keep(p.inv_inertia); keep(p.kn); keep(p.ks); keep(p.friction);
+  keep(p.id); keep(d.position_at_build); keep(d.radius_at_build);
+
+  // Renumbering keeps relative order, so the pair list stays sorted by (i, j).
+  PairList pairs;
+  for (std::size_t k = 0; k < d.pairs.size(); ++k) {
+    const Index a = new_of[d.pairs.i[k]], b = new_of[d.pairs.j[k]];
+    if (a == kGone || b == kGone) continue;
+    pairs.i.push_back(a); pairs.j.push_back(b); pairs.shear.push_back(d.pairs.shear[k]);
+  }
+  pairs.resize(pairs.i.size());
+  d.pairs = std::move(pairs);
+  WallContactList walls;
+  for (std::size_t k = 0; k < d.wall_contacts.size(); ++k) {
+    const Index a = new_of[d.wall_contacts.particle[k]];
+    if (a == kGone) continue;
+    walls.particle.push_back(a); walls.wall.push_back(d.wall_contacts.wall[k]);
+    walls.shear.push_back(d.wall_contacts.shear[k]);
+  }
+  walls.resize(walls.particle.size());
+  d.wall_contacts = std::move(walls);
+  for (std::size_t k = 0; k < d.bonds.size(); ++k) {
+    const Index a = new_of[d.bonds.i[k]], b = new_of[d.bonds.j[k]];
+    if (a == kGone || b == kGone) {
+      d.bonds.intact[k] = 0;  // dropped at the next rebuild, not counted as broken
+      d.bonds.i[k] = 0; d.bonds.j[k] = 0;
+    } else {
+      d.bonds.i[k] = a; d.bonds.j[k] = b;
+    }
+  }
+  drop_broken_bonds(d);
+  d.lists_stale = true;
+}
+
+}  // namespace soilbin

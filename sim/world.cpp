@@ -1,0 +1,69 @@
+#include "sim/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace soilbin {
+
+namespace {
+
+// Largest displacement plus radius growth since the lists were built.
+double skin_used(const Data& d) {
+  const Particles& p = d.particles;
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
+  double worst = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : worst)
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
+    const double moved = (p.position[k] - d.position_at_build[k]).norm();
+    const double grown = std::max(0.0, p.radius[k] - d.radius_at_build[k]);
+    worst = std::max(worst, moved + grown);
+  }
+  return worst;
+}
+
+}  // namespace
+
+void update_neighbors(const Model& model, Data& d) {
+  const std::size_t n = d.particles.size();
+  if (!d.lists_stale && d.position_at_build.size() == n && skin_used(d) <= 0.5 * model.neighbor_skin) return;
+
+  if (model.reorder_every > 0 && d.list_builds % static_cast<std::uint64_t>(model.reorder_every) == 0)
+    reorder_spatially(d);
+
+  PairList fresh;
+  build_pair_candidates(d.particles, model.neighbor_skin, fresh);
+  merge_pair_history(d.pairs, fresh);
+  d.pairs = std::move(fresh);
+  d.pair_incidence.build(n, d.pairs.i, d.pairs.j);
+
+  WallContactList fresh_walls;
+  build_wall_candidates(model, d.particles, fresh_walls);
+  merge_wall_history(d.wall_contacts, fresh_walls);
+  d.wall_contacts = std::move(fresh_walls);
+  d.wall_incidence.build_one_sided(n, d.wall_contacts.particle);
+
+  drop_broken_bonds(d);
+  d.bond_incidence.build(n, d.bonds.i, d.bonds.j);
+
+  d.position_at_build = d.particles.position;
+  d.radius_at_build = d.particles.radius;
+  ++d.list_builds;
+  d.lists_stale = false;
+}
+
+void step(const Model& model, Data& data) {
+  update_neighbors(model, data);
+  compute_contact_forces(model, data);
+  compute_bond_forces(model, data);
+  compute_wall_forces(model, data);
+  gather_forces(model, data);
+  damp_and_integrate(model, data);
+  data.time += model.dt;
+  ++data.step;
+}
+
+void run_steps(const Model& model, Data& data, std::uint64_t steps) {
+  for (std::uint64_t s = 0; s < steps; ++s) step(model, data);
+}
+
+}  // namespace soilbin

@@ -1,0 +1,53 @@
+#pragma once
+// Data: the state of a simulation (everything that changes during a run), and the step
+// that advances it. The step is a short list of named stages, each in its own file.
+#include <cstdint>
+#include <vector>
+
+#include "sim/contact_list.hpp"
+#include "sim/model.hpp"
+#include "sim/particles.hpp"
+
+namespace soilbin {
+
+struct Data {
+  Particles particles;
+  PairList pairs;
+  WallContactList wall_contacts;
+  BondList bonds;
+  Incidence pair_incidence, wall_incidence, bond_incidence;
+
+  // Verlet-list bookkeeping: where particles were, and how big, when the lists were built.
+  std::vector<Vec3> position_at_build;
+  std::vector<double> radius_at_build;
+  std::uint64_t list_builds = 0;
+  bool lists_stale = true;       // set after anything changes particles or walls
+
+  double time = 0.0;
+  std::uint64_t step = 0;
+  std::vector<Vec3> wall_force;  // force of the particles on each wall, this step
+};
+
+// One time step: neighbours, contact forces, bond forces, wall forces, sum per particle,
+// damping and integration.
+void step(const Model& model, Data& data);
+void run_steps(const Model& model, Data& data, std::uint64_t steps);
+
+// Stages (sim/*.cpp). Exposed so that tests and tools can drive them one by one.
+void update_neighbors(const Model& model, Data& data);          // world.cpp
+void build_pair_candidates(const Particles& p, double skin, PairList& out);  // neighbor_grid.cpp
+void build_wall_candidates(const Model& model, const Particles& p, WallContactList& out);  // walls.cpp
+void reorder_spatially(Data& data);                              // renumber.cpp
+// Removes the flagged particles and every interaction that involves them (renumber.cpp).
+void remove_particles(Data& data, const std::vector<unsigned char>& doomed);
+void compute_contact_forces(const Model& model, Data& data);     // contact_force.cpp
+void compute_bond_forces(const Model& model, Data& data);        // bonds.cpp
+void compute_wall_forces(const Model& model, Data& data);        // walls.cpp
+void gather_forces(const Model& model, Data& data);              // gather.cpp
+void damp_and_integrate(const Model& model, Data& data);         // damping_integrate.cpp
+
+// Bonds (bonds.cpp): bond every pair whose gap is at most `gap_tolerance`; returns the count.
+std::size_t install_bonds(const Model& model, Data& data, double gap_tolerance);
+void drop_broken_bonds(Data& data);
+
+}  // namespace soilbin

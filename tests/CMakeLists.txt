@@ -1,0 +1,15 @@
+find_package(GTest REQUIRED)
+add_executable(soilbin_tests
+  test_collision.cpp
+  test_incline.cpp
+  test_damping.cpp
+  test_bonds.cpp
+  test_bed.cpp
+  test_energy.cpp
+
+
+  test_timestep.cpp
+)
+target_link_libraries(soilbin_tests PRIVATE soilbin_sim GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(soilbin_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,37 @@
+// The bed builder: a random, settled, bonded bed whose floor carries its weight.
+#include <gtest/gtest.h>
+
+#include "tests/small_bed.hpp"
+
+using namespace soilbin;
+using namespace soilbin::testing;
+
+TEST(Bed, FloorCarriesTheWeight) {
+  BedSpec spec = small_bed_spec();
+  spec.settle_ratio = 1e-4;
+  spec.bin.wall_material.friction = 0.5;
+  Model model = bed_model(spec);
+  // Frictionless side walls: otherwise they hold up part of the weight (Janssen), which
+  // is physics but not what this test is about. The floor keeps its friction.
+  for (std::size_t w = 1; w < model.walls.size(); ++w) model.walls[w].friction = 0.0;
+  Data d;
+  const BedReport r = build_bed(spec, model, d);
+  ASSERT_TRUE(r.converged) << "ratio " << r.final_ratio;
+  run_steps(model, d, 200);
+  const double weight = total_mass(d) * 9.81;
+  EXPECT_NEAR(d.wall_force[0].z(), -weight, 0.005 * weight);  // the floor is pushed down
+  for (std::size_t w = 1; w < model.walls.size(); ++w) EXPECT_NEAR(d.wall_force[w].z(), 0.0, 1e-9 * weight);
+}
+
+TEST(Bed, RandomNotLatticeAndBonded) {
+  BedSpec spec = small_bed_spec();
+  Model model = bed_model(spec);
+  Data d;
+  const BedReport r = build_bed(spec, model, d);
+  EXPECT_GT(r.coordination, 4.0);
+  EXPECT_LT(r.coordination, 7.5);
+  EXPECT_GT(r.bonds, r.particles);  // about coordination / 2 bonds per particle
+  EXPECT_NEAR(r.porosity, 0.40, 0.03);
+  EXPECT_LE(r.top, spec.height + 0.5 * spec.diameter * 1.1 + 1e-3);
+  EXPECT_GT(r.dt, 0.0);
+}
