@@ -65,10 +65,11 @@ int run_bed_command(const BedOptions& o) {
   } else {
     Progress progress(o.quiet);
     report = build_bed(scene.bed, model, data,
-                       [&](const std::string& phase, std::uint64_t step, std::uint64_t budget, double ratio) {
+                       [&](const std::string& phase, std::uint64_t step, std::uint64_t budget, double ratio,
+                           bool finished) {
                          char extra[64];
                          std::snprintf(extra, sizeof extra, "ratio %.2e", ratio);
-                         progress.update(phase, step, budget, extra, phase != "expand");
+                         progress.update(phase, step, budget, extra, phase != "expand", finished);
                        });
     progress.done();
     save_checkpoint(cache_file, data, key);

@@ -10,9 +10,10 @@ namespace soilbin {
 class Progress {
  public:
   explicit Progress(bool quiet = false);
-  // `budget` is the phase's step budget; `bounded` says the phase may end earlier.
+  // `budget` is the phase's step budget; `bounded` says the phase may end earlier;
+  // `finished` forces a last line for the phase.
   void update(const std::string& phase, std::uint64_t step, std::uint64_t budget, const std::string& extra,
-              bool bounded);
+              bool bounded, bool finished = false);
   void done();
 
  private:

@@ -75,11 +75,9 @@ double settle(const Model& model, Data& d, double target, std::uint64_t budget, 
     ++steps;
     if (s % check_every == 0 || s == budget) {
       ratio = solve_ratio(d);
-      if (progress) progress(phase, s, budget, ratio);
-      if (ratio < target) {
-        converged = true;
-        break;
-      }
+      converged = ratio < target;
+      if (progress) progress(phase, s, budget, ratio, converged || s == budget);
+      if (converged) break;
     }
   }
   return ratio;
@@ -190,7 +188,7 @@ BedReport build_bed(const BedSpec& spec, Model& model, Data& d, const BedProgres
     step(expand, d);
     ++report.steps;
     if (progress && (s % spec.check_every == 0 || s == spec.expand_steps))
-      progress("expand", s, spec.expand_steps, solve_ratio(d));
+      progress("expand", s, spec.expand_steps, solve_ratio(d), s == spec.expand_steps);
   }
   bool converged = false;
   settle(expand, d, spec.expand_ratio, spec.max_settle_steps, spec.check_every, "relax", progress, report.steps,

@@ -33,7 +33,7 @@ struct BedSpec {
   // How the bed is made (cheap settings; none of these reach the physics of a run).
   double start_fraction = 0.20;    // solid fraction of the random fill before expansion
   std::uint64_t expand_steps = 3000;
-  double expand_ratio = 1e-3;      // relax after expansion until the solve ratio is below this
+  double expand_ratio = 1e-2;      // relax after expansion until the solve ratio is below this
   double settle_ratio = 1e-4;      // settle under gravity until the solve ratio is below this
   std::uint64_t max_settle_steps = 40000;
   std::uint64_t check_every = 100;
@@ -50,7 +50,9 @@ struct BedReport {
 };
 
 // Called every check: phase name, step within the phase, the phase's step budget, solve ratio.
-using BedProgress = std::function<void(const std::string& phase, std::uint64_t step, std::uint64_t budget, double ratio)>;
+// `finished` is true on the last call of a phase (converged or out of budget).
+using BedProgress = std::function<void(const std::string& phase, std::uint64_t step, std::uint64_t budget,
+                                       double ratio, bool finished)>;
 
 // The bin's five walls (floor and four sides) for this spec.
 std::vector<Wall> bin_walls(const BinSpec& bin);

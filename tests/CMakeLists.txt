@@ -6,8 +6,8 @@ add_executable(soilbin_tests
   test_bonds.cpp
   test_bed.cpp
   test_energy.cpp
-
-
+  test_determinism.cpp
+  test_checkpoint.cpp
   test_timestep.cpp
 )
 target_link_libraries(soilbin_tests PRIVATE soilbin_sim GTest::gtest_main)

@@ -1,0 +1,98 @@
+// Checkpoints continue a run bitwise; damaged or foreign files are refused clearly.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "sim/checkpoint.hpp"
+#include "tests/small_bed.hpp"
+
+using namespace soilbin;
+using namespace soilbin::testing;
+
+namespace {
+
+template <class T>
+bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+struct Fixture {
+  Model model;
+  Data data;
+};
+
+Fixture shaken_bed() {
+  BedSpec spec = small_bed_spec();
+  spec.expand_steps = 800;
+  spec.max_settle_steps = 1000;
+  Fixture f;
+  f.model = bed_model(spec);
+  build_bed(spec, f.model, f.data);
+  for (std::size_t k = 0; k < f.data.particles.size(); ++k)
+    if (f.data.particles.position[k].x() < 0.05) f.data.particles.set_velocity(static_cast<Index>(k), Vec3(0.3, 0, 0));
+  return f;
+}
+
+std::string temp_path(const char* name) {
+  return (std::filesystem::temp_directory_path() / (std::string("soilbin_test_") + name)).string();
+}
+
+}  // namespace
+
+TEST(Checkpoint, ResumedRunIsBitwiseIdentical) {
+  Fixture a = shaken_bed();
+  Fixture b = a;
+  run_steps(a.model, a.data, 1000);
+
+  run_steps(b.model, b.data, 400);
+  const std::string path = temp_path("resume.sbck");
+  save_checkpoint(path, b.data, 42);
+  Data resumed = load_checkpoint(path, 42);
+  run_steps(b.model, resumed, 600);
+
+  EXPECT_EQ(resumed.step, a.data.step);
+  EXPECT_TRUE(same_bytes(resumed.particles.position, a.data.particles.position));
+  EXPECT_TRUE(same_bytes(resumed.particles.velocity, a.data.particles.velocity));
+  EXPECT_TRUE(same_bytes(resumed.particles.spin, a.data.particles.spin));
+  EXPECT_TRUE(same_bytes(resumed.pairs.shear, a.data.pairs.shear));
+  EXPECT_TRUE(same_bytes(resumed.bonds.shear_force, a.data.bonds.shear_force));
+  std::remove(path.c_str());
+}
+
+TEST(Checkpoint, CorruptTruncatedOrForeignFilesAreRefused) {
+  Fixture f = shaken_bed();
+  const std::string path = temp_path("bad.sbck");
+  save_checkpoint(path, f.data, 7);
+  std::string bytes;
+  {
+    std::ifstream in(path, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  auto expect_refusal = [&](const std::string& content, const char* words, std::uint64_t key) {
+    {
+      std::ofstream out(path, std::ios::binary | std::ios::trunc);
+      out << content;
+    }
+    try {
+      load_checkpoint(path, key);
+      ADD_FAILURE() << "accepted a bad checkpoint (" << words << ")";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << "the message names the file";
+    }
+  };
+  std::string flipped = bytes;
+  flipped[bytes.size() / 2] ^= 0x10;
+  expect_refusal(flipped, "checksum", 7);
+  expect_refusal(bytes.substr(0, bytes.size() - 100), "truncated", 7);
+  expect_refusal("hello", "not a soilbin checkpoint", 7);
+  expect_refusal(bytes, "another model", 8);
+  std::string version = bytes;
+  version[8] = 99;
+  expect_refusal(version, "version", 7);
+  std::remove(path.c_str());
+}
