@@ -152,7 +152,7 @@ Scene load_scene(const std::string& path) {
   Table making = bed.table("making");
   s.bed.start_fraction = making.number("start_fraction", 0.20, 0.01, 0.30);
   s.bed.expand_steps = static_cast<std::uint64_t>(making.integer("expand_steps", 3000, 1, 100000000));
-  s.bed.expand_ratio = making.number("expand_ratio", 1e-2, 1e-9, 1.0);
+  s.bed.expand_ratio = making.number("expand_ratio", 1.0, 1e-9, 1.0);
   s.bed.settle_ratio = making.number("settle_ratio", 1e-4, 1e-9, 1.0);
   s.bed.max_settle_steps = static_cast<std::uint64_t>(making.integer("max_settle_steps", 40000, 1, 100000000));
   s.bed.check_every = static_cast<std::uint64_t>(making.integer("check_every", 100, 1, 1000000));

@@ -1,2 +1,2 @@
 add_executable(bench_step bench_step.cpp)
-target_link_libraries(bench_step PRIVATE soilbin_sim)
+target_link_libraries(bench_step PRIVATE soilbin_cli)

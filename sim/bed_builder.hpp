@@ -33,7 +33,7 @@ struct BedSpec {
   // How the bed is made (cheap settings; none of these reach the physics of a run).
   double start_fraction = 0.20;    // solid fraction of the random fill before expansion
   std::uint64_t expand_steps = 3000;
-  double expand_ratio = 1e-2;      // relax after expansion until the solve ratio is below this
+  double expand_ratio = 1.0;       // relax under the lid until the solve ratio is below this (1: no relaxing)
   double settle_ratio = 1e-4;      // settle under gravity until the solve ratio is below this
   std::uint64_t max_settle_steps = 40000;
   std::uint64_t check_every = 100;

@@ -1,5 +1,7 @@
 #include "sim/world.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -51,13 +53,34 @@ void update_neighbors(const Model& model, Data& d) {
   d.lists_stale = false;
 }
 
-void step(const Model& model, Data& data) {
-  update_neighbors(model, data);
-  compute_contact_forces(model, data);
-  compute_bond_forces(model, data);
-  compute_wall_forces(model, data);
-  gather_forces(model, data);
-  damp_and_integrate(model, data);
+void step(const Model& model, Data& data, StageTimes* times) {
+  if (!times) {
+    update_neighbors(model, data);
+    compute_contact_forces(model, data);
+    compute_bond_forces(model, data);
+    compute_wall_forces(model, data);
+    gather_forces(model, data);
+    damp_and_integrate(model, data);
+  } else {
+    double t = omp_get_wtime();
+    auto lap = [&t](double& slot) {
+      const double now = omp_get_wtime();
+      slot += now - t;
+      t = now;
+    };
+    update_neighbors(model, data);
+    lap(times->neighbors);
+    compute_contact_forces(model, data);
+    lap(times->contacts);
+    compute_bond_forces(model, data);
+    lap(times->bonds);
+    compute_wall_forces(model, data);
+    lap(times->walls);
+    gather_forces(model, data);
+    lap(times->gather);
+    damp_and_integrate(model, data);
+    lap(times->integrate);
+  }
   data.time += model.dt;
   ++data.step;
 }

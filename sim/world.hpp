@@ -28,9 +28,15 @@ struct Data {
   std::vector<Vec3> wall_force;  // force of the particles on each wall, this step
 };
 
+// Wall-clock seconds spent in each stage, accumulated (for profiles and benchmarks).
+struct StageTimes {
+  double neighbors = 0, contacts = 0, bonds = 0, walls = 0, gather = 0, integrate = 0;
+  double total() const { return neighbors + contacts + bonds + walls + gather + integrate; }
+};
+
 // One time step: neighbours, contact forces, bond forces, wall forces, sum per particle,
-// damping and integration.
-void step(const Model& model, Data& data);
+// damping and integration. With `times`, each stage is timed.
+void step(const Model& model, Data& data, StageTimes* times = nullptr);
 void run_steps(const Model& model, Data& data, std::uint64_t steps);
 
 // Stages (sim/*.cpp). Exposed so that tests and tools can drive them one by one.
