@@ -4,15 +4,30 @@
 // pair results in a fixed order (deterministic for any thread count).
 #include <vector>
 
+#include "sim/contact_model.hpp"
 #include "sim/vec.hpp"
 
 namespace soilbin {
 
-// Result slot of one interaction, written by exactly one thread.
+// Result slot of one interaction, written by exactly one thread. Single precision: it is
+// only summed (in a fixed order) into the particles' double-precision totals.
 struct PairResult {
-  Vec3 force_on_i = Vec3::Zero();   // the other side feels -force_on_i
-  Vec3 torque_on_i = Vec3::Zero();
-  Vec3 torque_on_j = Vec3::Zero();
+  Eigen::Vector3f force_on_i = Eigen::Vector3f::Zero();  // the other side feels -force_on_i
+  Eigen::Vector3f torque_on_i = Eigen::Vector3f::Zero();
+  Eigen::Vector3f torque_on_j = Eigen::Vector3f::Zero();
+};
+
+// How many interactions ahead the pair kernels prefetch their particles' data.
+constexpr std::ptrdiff_t kPrefetchDistance = 16;
+
+// What the pair kernels read of a particle, packed in one cache line and refreshed at the
+// start of every step: position and radius in double, velocities in single precision.
+struct alignas(64) Kinematics {
+  double x, y, z, r;
+  float vx, vy, vz, wx, wy, wz;
+  Vec3 position() const { return Vec3(x, y, z); }
+  Vec3 velocity() const { return Vec3(vx, vy, vz); }
+  Vec3 spin() const { return Vec3(wx, wy, wz); }
 };
 
 // Candidate pairs i < j within r_i + r_j + skin, sorted by (i, j); carries shear history.
@@ -21,11 +36,13 @@ struct PairList {
   std::vector<Vec3> shear;          // stored shear spring force acting on i
   std::vector<double> normal_force; // spring normal force this step (0 if not touching)
   std::vector<PairResult> result;
+  std::vector<LinearContact> law;   // cached contact constants (derived; empty = to compute)
 
   std::size_t size() const { return i.size(); }
   void resize(std::size_t n) {
     i.resize(n); j.resize(n); shear.resize(n, Vec3::Zero());
     normal_force.resize(n, 0.0); result.resize(n);
+    law.clear();
   }
   void clear() { resize(0); }
 };

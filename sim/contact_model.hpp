@@ -7,13 +7,22 @@
 
 namespace soilbin {
 
+// The constants of one contact (fixed while the contact lasts, so pairs cache them).
 struct LinearContact {
-  double kn, ks;    // contact stiffnesses (already in series)
-  double friction;  // Coulomb coefficient
-  double mass;        // reduced mass of the pair (a wall: the particle's mass): normal dashpot
-  double shear_mass;  // effective mass of the tangential mode, rotation included: shear dashpot
-  double beta;      // critical damping ratio of both dashpots
+  double kn, ks;          // contact stiffnesses (already in series)
+  double friction;        // Coulomb coefficient
+  double normal_damping;  // 2 beta sqrt(m_c kn), m_c the reduced mass (a wall: the particle's mass)
+  double shear_damping;   // 2 beta sqrt(m_t ks), m_t the tangential mode's mass, rotation included
 };
+
+// m_t: 1/m_t = 1/mA + 1/mB + rA^2/IA + rB^2/IB (2/7 of m_c for equal solid spheres).
+inline LinearContact make_linear_contact(double kn, double ks, double friction, double inv_mass_sum,
+                                         double inv_shear_mass, double beta) {
+  LinearContact c{kn, ks, friction, 0.0, 0.0};
+  if (beta > 0.0 && inv_mass_sum > 0.0) c.normal_damping = 2.0 * beta * std::sqrt(kn / inv_mass_sum);
+  if (beta > 0.0 && inv_shear_mass > 0.0) c.shear_damping = 2.0 * beta * std::sqrt(ks / inv_shear_mass);
+  return c;
+}
 
 // n points from i to the other body, overlap > 0, v_rel is the other body's velocity
 // relative to i at the contact point. Updates the shear history `shear` (force on i)
@@ -30,15 +39,14 @@ inline Vec3 linear_contact_force(const LinearContact& c, const Vec3& n, double o
   if (fs2 > fs_max * fs_max) {
     // Sliding: the spring sits on the Coulomb limit and the shear dashpot is inactive.
     fs *= fs_max / std::sqrt(fs2);
-  } else if (c.beta > 0.0) {
-    shear_dashpot = (2.0 * c.beta * std::sqrt(c.shear_mass * c.ks)) * vt;
+  } else {
+    shear_dashpot = c.shear_damping * vt;
   }
   shear = fs;
   normal_spring = fn;
   // Full normal dashpot: the total normal force may turn tensile at the end of an impact,
   // which is what gives the analytic restitution exp(-pi b / sqrt(1 - b^2)).
-  const double normal_dashpot = c.beta > 0.0 ? 2.0 * c.beta * std::sqrt(c.mass * c.kn) * vn : 0.0;
-  return (normal_dashpot - fn) * n + fs + shear_dashpot;
+  return (c.normal_damping * vn - fn) * n + fs + shear_dashpot;
 }
 
 }  // namespace soilbin

@@ -12,11 +12,11 @@ inline void add_rows(const Incidence& inc, const std::vector<PairResult>& result
     const Index code = inc.entry[e];
     const PairResult& r = results[code >> 1];
     if (code & 1u) {
-      force -= r.force_on_i;
-      torque += r.torque_on_j;
+      force -= r.force_on_i.cast<double>();
+      torque += r.torque_on_j.cast<double>();
     } else {
-      force += r.force_on_i;
-      torque += r.torque_on_i;
+      force += r.force_on_i.cast<double>();
+      torque += r.torque_on_i.cast<double>();
     }
   }
 }

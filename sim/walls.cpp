@@ -41,17 +41,17 @@ void compute_wall_forces(const Model& model, Data& d) {
     const Vec3 n = -wall.normal;  // from the particle towards the wall
     const double arm = p.radius[i] - 0.5 * overlap;
     const Vec3 v_rel = -(p.velocity[i] + p.spin[i].cross(arm * n));
-    const double mass = p.inv_mass[i] > 0.0 ? 1.0 / p.inv_mass[i] : 0.0;
-    const double inv_shear = p.inv_mass[i] + arm * arm * p.inv_inertia[i];
-    const LinearContact law{in_series(p.kn[i], wall.kn), in_series(p.ks[i], wall.ks),
-                            std::min(p.friction[i], wall.friction), mass,
-                            inv_shear > 0.0 ? 1.0 / inv_shear : 0.0, model.damping.viscous};
-    out.force_on_i = linear_contact_force(law, n, overlap, v_rel, model.dt, wc.shear[k], wc.normal_force[k]);
-    out.torque_on_i = arm * n.cross(out.force_on_i);
+    const double r = p.radius[i];
+    const LinearContact law = make_linear_contact(in_series(p.kn[i], wall.kn), in_series(p.ks[i], wall.ks),
+                                                  std::min(p.friction[i], wall.friction), p.inv_mass[i],
+                                                  p.inv_mass[i] + r * r * p.inv_inertia[i], model.damping.viscous);
+    const Vec3 f = linear_contact_force(law, n, overlap, v_rel, model.dt, wc.shear[k], wc.normal_force[k]);
+    out.force_on_i = f.cast<float>();
+    out.torque_on_i = (arm * n.cross(f)).cast<float>();
   }
   // Total force on each wall, summed serially in list order (few contacts, fixed order).
   d.wall_force.assign(model.walls.size(), Vec3::Zero());
-  for (std::ptrdiff_t k = 0; k < m; ++k) d.wall_force[wc.wall[k]] -= wc.result[k].force_on_i;
+  for (std::ptrdiff_t k = 0; k < m; ++k) d.wall_force[wc.wall[k]] -= wc.result[k].force_on_i.cast<double>();
 }
 
 }  // namespace soilbin

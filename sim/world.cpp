@@ -25,9 +25,28 @@ double skin_used(const Data& d) {
 
 }  // namespace
 
+void pack_kinematics(Data& d) {
+  const Particles& p = d.particles;
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
+  d.kinematics.resize(p.size());
+  Kinematics* out = d.kinematics.data();
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
+    const Vec3& x = p.position[k];
+    const Vec3& v = p.velocity[k];
+    const Vec3& w = p.spin[k];
+    out[k] = Kinematics{x.x(), x.y(), x.z(), p.radius[k],
+                        static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z()),
+                        static_cast<float>(w.x()), static_cast<float>(w.y()), static_cast<float>(w.z())};
+  }
+}
+
 void update_neighbors(const Model& model, Data& d) {
   const std::size_t n = d.particles.size();
-  if (!d.lists_stale && d.position_at_build.size() == n && skin_used(d) <= 0.5 * model.neighbor_skin) return;
+  if (!d.lists_stale && d.position_at_build.size() == n && skin_used(d) <= 0.5 * model.neighbor_skin) {
+    if (d.pairs.law.size() != d.pairs.size()) compute_pair_laws(model, d);  // e.g. after loading
+    return;
+  }
 
   if (model.reorder_every > 0 && d.list_builds % static_cast<std::uint64_t>(model.reorder_every) == 0)
     reorder_spatially(d);
@@ -37,6 +56,7 @@ void update_neighbors(const Model& model, Data& d) {
   merge_pair_history(d.pairs, fresh);
   d.pairs = std::move(fresh);
   d.pair_incidence.build(n, d.pairs.i, d.pairs.j);
+  compute_pair_laws(model, d);
 
   WallContactList fresh_walls;
   build_wall_candidates(model, d.particles, fresh_walls);
@@ -56,6 +76,7 @@ void update_neighbors(const Model& model, Data& d) {
 void step(const Model& model, Data& data, StageTimes* times) {
   if (!times) {
     update_neighbors(model, data);
+    pack_kinematics(data);
     compute_contact_forces(model, data);
     compute_bond_forces(model, data);
     compute_wall_forces(model, data);
@@ -70,6 +91,8 @@ void step(const Model& model, Data& data, StageTimes* times) {
     };
     update_neighbors(model, data);
     lap(times->neighbors);
+    pack_kinematics(data);
+    lap(times->pack);
     compute_contact_forces(model, data);
     lap(times->contacts);
     compute_bond_forces(model, data);

@@ -16,6 +16,7 @@ struct Data {
   WallContactList wall_contacts;
   BondList bonds;
   Incidence pair_incidence, wall_incidence, bond_incidence;
+  std::vector<Kinematics> kinematics;  // packed copy of the particles for the pair kernels
 
   // Verlet-list bookkeeping: where particles were, and how big, when the lists were built.
   std::vector<Vec3> position_at_build;
@@ -30,22 +31,24 @@ struct Data {
 
 // Wall-clock seconds spent in each stage, accumulated (for profiles and benchmarks).
 struct StageTimes {
-  double neighbors = 0, contacts = 0, bonds = 0, walls = 0, gather = 0, integrate = 0;
-  double total() const { return neighbors + contacts + bonds + walls + gather + integrate; }
+  double neighbors = 0, pack = 0, contacts = 0, bonds = 0, walls = 0, gather = 0, integrate = 0;
+  double total() const { return neighbors + pack + contacts + bonds + walls + gather + integrate; }
 };
 
-// One time step: neighbours, contact forces, bond forces, wall forces, sum per particle,
-// damping and integration. With `times`, each stage is timed.
+// One time step: neighbours, packing, contact forces, bond forces, wall forces, sum per
+// particle, damping and integration. With `times`, each stage is timed.
 void step(const Model& model, Data& data, StageTimes* times = nullptr);
 void run_steps(const Model& model, Data& data, std::uint64_t steps);
 
 // Stages (sim/*.cpp). Exposed so that tests and tools can drive them one by one.
 void update_neighbors(const Model& model, Data& data);          // world.cpp
+void pack_kinematics(Data& data);                                // world.cpp
 void build_pair_candidates(const Particles& p, double skin, PairList& out);  // neighbor_grid.cpp
 void build_wall_candidates(const Model& model, const Particles& p, WallContactList& out);  // walls.cpp
 void reorder_spatially(Data& data);                              // renumber.cpp
 // Removes the flagged particles and every interaction that involves them (renumber.cpp).
 void remove_particles(Data& data, const std::vector<unsigned char>& doomed);
+void compute_pair_laws(const Model& model, Data& data);          // contact_force.cpp
 void compute_contact_forces(const Model& model, Data& data);     // contact_force.cpp
 void compute_bond_forces(const Model& model, Data& data);        // bonds.cpp
 void compute_wall_forces(const Model& model, Data& data);        // walls.cpp

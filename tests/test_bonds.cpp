@@ -42,14 +42,16 @@ TEST(ParallelBond, AxialStiffnessIsKnBarTimesArea) {
   run_steps(p.model, p.data, 200);
   // Increments come from the relative velocity: 200 steps of stretch.
   const double stretch = speed * 200 * p.model.dt;
-  const Vec3 f_on_i = p.data.bonds.result[0].force_on_i;
-  EXPECT_NEAR(f_on_i.x(), 4e5 * kArea * stretch, 1e-9 * 4e5 * kArea * stretch);
-  EXPECT_NEAR(p.data.bonds.normal_force[0], -4e5 * kArea * stretch, 1e-12);
+  // The particles' velocities reach the kernels in single precision: 1e-6 relative.
+  const Vec3 f_on_i = p.data.bonds.result[0].force_on_i.cast<double>();
+  EXPECT_NEAR(f_on_i.x(), 4e5 * kArea * stretch, 1e-6 * 4e5 * kArea * stretch);
+  EXPECT_NEAR(p.data.bonds.normal_force[0], -4e5 * kArea * stretch, 1e-6 * 4e5 * kArea * stretch);
   EXPECT_NEAR(f_on_i.y(), 0.0, 1e-15);
   // Compression works the same way (bond forces act in tension and compression).
   p.data.particles.set_velocity(1, Vec3(-speed, 0, 0));
   run_steps(p.model, p.data, 400);
-  EXPECT_NEAR(p.data.bonds.result[0].force_on_i.x(), -4e5 * kArea * speed * 200 * p.model.dt, 1e-9);
+  EXPECT_NEAR(p.data.bonds.result[0].force_on_i.x(), -4e5 * kArea * speed * 200 * p.model.dt,
+              1e-6 * 4e5 * kArea * speed * 200 * p.model.dt);
 }
 
 TEST(ParallelBond, BendingStiffnessIsKnBarTimesInertia) {
@@ -59,10 +61,10 @@ TEST(ParallelBond, BendingStiffnessIsKnBarTimesInertia) {
   p.data.particles.set_spin(1, Vec3(0, 0.5 * w, 0));
   run_steps(p.model, p.data, 100);
   const double theta = w * 100 * p.model.dt;
-  EXPECT_NEAR(p.data.bonds.bend_moment[0].y(), 4e5 * kInertia * theta, 1e-9 * 4e5 * kInertia * theta);
+  EXPECT_NEAR(p.data.bonds.bend_moment[0].y(), 4e5 * kInertia * theta, 1e-6 * 4e5 * kInertia * theta);
   EXPECT_NEAR(p.data.bonds.shear_force[0].norm(), 0.0, 1e-15);
   // The moment on j is the opposite of that on i (no lever-arm part without shear).
-  EXPECT_NEAR(p.data.bonds.result[0].torque_on_j.y(), -4e5 * kInertia * theta, 1e-12);
+  EXPECT_NEAR(p.data.bonds.result[0].torque_on_j.y(), -4e5 * kInertia * theta, 1e-6 * 4e5 * kInertia * theta);
 }
 
 TEST(ParallelBond, TwistStiffnessIsKsBarTimesPolarInertia) {
@@ -70,7 +72,7 @@ TEST(ParallelBond, TwistStiffnessIsKsBarTimesPolarInertia) {
   p.data.particles.set_spin(1, Vec3(0.2, 0, 0));
   run_steps(p.model, p.data, 100);
   const double theta = 0.2 * 100 * p.model.dt;
-  EXPECT_NEAR(p.data.bonds.twist_moment[0], 4e5 * 2 * kInertia * theta, 1e-9 * 4e5 * 2 * kInertia * theta);
+  EXPECT_NEAR(p.data.bonds.twist_moment[0], 4e5 * 2 * kInertia * theta, 1e-6 * 4e5 * 2 * kInertia * theta);
 }
 
 TEST(ParallelBond, BreaksInTensionAtNormalStrength) {
@@ -91,7 +93,7 @@ TEST(ParallelBond, BreaksInTensionAtNormalStrength) {
   p.data.particles.set_velocity(1, Vec3(-speed, 0, 0));
   run_steps(p.model, p.data, 100);
   EXPECT_EQ(intact_bonds(p.data), 0u);
-  for (std::size_t b = 0; b < p.data.bonds.size(); ++b) EXPECT_EQ(p.data.bonds.result[b].force_on_i.norm(), 0.0);
+  for (std::size_t b = 0; b < p.data.bonds.size(); ++b) EXPECT_EQ(p.data.bonds.result[b].force_on_i.norm(), 0.0f);
 }
 
 TEST(ParallelBond, BreaksInBendingAtNormalStrength) {
