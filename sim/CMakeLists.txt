@@ -3,7 +3,7 @@ add_library(soilbin_sim STATIC
   bed_builder.cpp
   bonds.cpp
   checkpoint.cpp
-  contact_force.cpp
+  pair_force.cpp
   contact_list.cpp
   damping_integrate.cpp
   gather.cpp

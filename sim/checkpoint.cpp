@@ -98,7 +98,7 @@ void save_checkpoint(const std::string& path, const Data& d, std::uint64_t model
   w.put_vector(p.force); w.put_vector(p.torque);
   w.put_vector(p.radius); w.put_vector(p.inv_mass); w.put_vector(p.inv_inertia);
   w.put_vector(p.kn); w.put_vector(p.ks); w.put_vector(p.friction); w.put_vector(p.id);
-  w.put_vector(d.pairs.i); w.put_vector(d.pairs.j); w.put_vector(d.pairs.shear);
+  w.put_vector(d.pairs.i); w.put_vector(d.pairs.j); w.put_vector(d.pairs.shear); w.put_vector(d.pairs.bond);
   w.put_vector(d.wall_contacts.particle); w.put_vector(d.wall_contacts.wall); w.put_vector(d.wall_contacts.shear);
   const BondList& b = d.bonds;
   w.put_vector(b.i); w.put_vector(b.j); w.put_vector(b.normal_force); w.put_vector(b.shear_force);
@@ -154,7 +154,10 @@ Data load_checkpoint(const std::string& path, std::uint64_t model_key) {
   r.get_vector(p.force); r.get_vector(p.torque);
   r.get_vector(p.radius); r.get_vector(p.inv_mass); r.get_vector(p.inv_inertia);
   r.get_vector(p.kn); r.get_vector(p.ks); r.get_vector(p.friction); r.get_vector(p.id);
-  r.get_vector(d.pairs.i); r.get_vector(d.pairs.j); r.get_vector(d.pairs.shear);
+  r.get_vector(d.pairs.i); r.get_vector(d.pairs.j); r.get_vector(d.pairs.shear); r.get_vector(d.pairs.bond);
+  if (d.pairs.j.size() != d.pairs.i.size() || d.pairs.shear.size() != d.pairs.i.size() ||
+      d.pairs.bond.size() != d.pairs.i.size())
+    r.fail("contact sections disagree in length");
   d.pairs.resize(d.pairs.i.size());
   r.get_vector(d.wall_contacts.particle); r.get_vector(d.wall_contacts.wall); r.get_vector(d.wall_contacts.shear);
   d.wall_contacts.resize(d.wall_contacts.particle.size());
@@ -162,7 +165,9 @@ Data load_checkpoint(const std::string& path, std::uint64_t model_key) {
   r.get_vector(b.i); r.get_vector(b.j); r.get_vector(b.normal_force); r.get_vector(b.shear_force);
   r.get_vector(b.twist_moment); r.get_vector(b.bend_moment); r.get_vector(b.intact);
   b.broken_total = r.get<std::uint64_t>();
-  b.resize(b.i.size());
+  for (const std::size_t m : {count_of(b.j), count_of(b.normal_force), count_of(b.shear_force),
+                              count_of(b.twist_moment), count_of(b.bend_moment), count_of(b.intact)})
+    if (m != b.i.size()) r.fail("bond sections disagree in length");
   r.get_vector(d.position_at_build); r.get_vector(d.radius_at_build);
   d.lists_stale = r.get<std::uint8_t>() != 0;
 
@@ -172,14 +177,14 @@ Data load_checkpoint(const std::string& path, std::uint64_t model_key) {
                               count_of(p.friction), count_of(p.id)})
     if (m != n) r.fail("particle sections disagree in length");
   for (std::size_t k = 0; k < d.pairs.size(); ++k)
-    if (d.pairs.i[k] >= n || d.pairs.j[k] >= n) r.fail("a contact names a particle that does not exist");
+    if (d.pairs.i[k] >= n || d.pairs.j[k] >= n || d.pairs.bond[k] >= static_cast<std::int64_t>(b.size()))
+      r.fail("a contact names a particle or bond that does not exist");
   for (std::size_t k = 0; k < d.wall_contacts.size(); ++k)
     if (d.wall_contacts.particle[k] >= n) r.fail("a wall contact names a particle that does not exist");
   for (std::size_t k = 0; k < b.size(); ++k)
     if (b.i[k] >= n || b.j[k] >= n) r.fail("a bond names a particle that does not exist");
   d.pair_incidence.build(n, d.pairs.i, d.pairs.j);
   d.wall_incidence.build_one_sided(n, d.wall_contacts.particle);
-  d.bond_incidence.build(n, b.i, b.j);
   return d;
 }
 

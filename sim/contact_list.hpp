@@ -30,9 +30,11 @@ struct alignas(64) Kinematics {
   Vec3 spin() const { return Vec3(wx, wy, wz); }
 };
 
-// Candidate pairs i < j within r_i + r_j + skin, sorted by (i, j); carries shear history.
+// Candidate pairs i < j within r_i + r_j + skin, plus every bonded pair however far it has
+// stretched; sorted by (i, j). Carries the contact's shear history and the pair's bond.
 struct PairList {
   std::vector<Index> i, j;
+  std::vector<std::int32_t> bond;   // index into the BondList, -1 if the pair is not bonded
   std::vector<Vec3> shear;          // stored shear spring force acting on i
   std::vector<double> normal_force; // spring normal force this step (0 if not touching)
   std::vector<PairResult> result;
@@ -40,7 +42,7 @@ struct PairList {
 
   std::size_t size() const { return i.size(); }
   void resize(std::size_t n) {
-    i.resize(n); j.resize(n); shear.resize(n, Vec3::Zero());
+    i.resize(n); j.resize(n); bond.resize(n, -1); shear.resize(n, Vec3::Zero());
     normal_force.resize(n, 0.0); result.resize(n);
     law.clear();
   }
@@ -62,8 +64,9 @@ struct WallContactList {
   }
 };
 
-// Parallel bonds. Order is fixed at installation (and kept through reordering);
-// a broken bond is dropped at the next list rebuild and never comes back.
+// Parallel bonds, i < j. Order is fixed at installation (and kept through reordering);
+// a broken bond is dropped at the next list rebuild and never comes back. The bond's
+// force is computed with its pair's contact (the pair list points here).
 struct BondList {
   std::vector<Index> i, j;
   std::vector<double> normal_force;   // compression positive
@@ -71,14 +74,12 @@ struct BondList {
   std::vector<double> twist_moment;   // on i, along n (i -> j)
   std::vector<Vec3> bend_moment;      // on i
   std::vector<unsigned char> intact;
-  std::vector<PairResult> result;
   std::size_t broken_total = 0;       // bonds broken since installation
 
   std::size_t size() const { return i.size(); }
   void resize(std::size_t n) {
     i.resize(n); j.resize(n); normal_force.resize(n, 0.0); shear_force.resize(n, Vec3::Zero());
     twist_moment.resize(n, 0.0); bend_moment.resize(n, Vec3::Zero()); intact.resize(n, 1);
-    result.resize(n);
   }
 };
 

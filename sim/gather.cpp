@@ -31,7 +31,6 @@ void gather_forces(const Model& model, Data& d) {
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     add_rows(d.pair_incidence, d.pairs.result, k, f, t);
-    add_rows(d.bond_incidence, d.bonds.result, k, f, t);
     add_rows(d.wall_incidence, d.wall_contacts.result, k, f, t);
     if (p.inv_mass[k] > 0.0) f += g / p.inv_mass[k];
     p.force[k] = f;

@@ -50,11 +50,14 @@ double solve_ratio(const Data& d) {
   const double unbalanced = deterministic_sum(p.size(), [&](std::size_t k) {
     return p.inv_mass[k] > 0.0 ? p.force[k].norm() : 0.0;
   });
+  // Contact force magnitude: the normal spring and the shear spring (bonds not included).
   const double pair_force = deterministic_sum(d.pairs.size(), [&](std::size_t k) {
-    return d.pairs.normal_force[k] > 0.0 ? d.pairs.result[k].force_on_i.norm() : 0.0;
+    const double fn = d.pairs.normal_force[k];
+    return fn > 0.0 ? std::sqrt(fn * fn + d.pairs.shear[k].squaredNorm()) : 0.0;
   });
   const double wall_force = deterministic_sum(d.wall_contacts.size(), [&](std::size_t k) {
-    return d.wall_contacts.normal_force[k] > 0.0 ? d.wall_contacts.result[k].force_on_i.norm() : 0.0;
+    const double fn = d.wall_contacts.normal_force[k];
+    return fn > 0.0 ? std::sqrt(fn * fn + d.wall_contacts.shear[k].squaredNorm()) : 0.0;
   });
   const std::size_t contacts = touching_pairs(d) + touching_wall_contacts(d);
   if (contacts == 0 || free_count == 0) return 1.0;

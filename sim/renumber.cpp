@@ -110,9 +110,19 @@ void reorder_spatially(Data& d) {
   }
   wc = std::move(wsorted);
 
-  // Bonds keep their order and orientation (i stays i): only the numbers change.
-  for (auto& q : d.bonds.i) q = new_of[q];
-  for (auto& q : d.bonds.j) q = new_of[q];
+  // Bonds keep their order and i < j: a swapped bond's vectors (acting on i) change sign;
+  // the scalars do not (the twist is measured along n, which turns round with i and j).
+  BondList& b = d.bonds;
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    Index a = new_of[b.i[k]], c = new_of[b.j[k]];
+    if (a > c) {
+      std::swap(a, c);
+      b.shear_force[k] = -b.shear_force[k];
+      b.bend_moment[k] = -b.bend_moment[k];
+    }
+    b.i[k] = a;
+    b.j[k] = c;
+  }
   d.lists_stale = true;
 }
 
@@ -147,6 +157,7 @@ void remove_particles(Data& d, const std::vector<unsigned char>& doomed) {
     const Index a = new_of[d.pairs.i[k]], b = new_of[d.pairs.j[k]];
     if (a == kGone || b == kGone) continue;
     pairs.i.push_back(a); pairs.j.push_back(b); pairs.shear.push_back(d.pairs.shear[k]);
+    pairs.bond.push_back(-1);  // re-attached at the next list rebuild
   }
   pairs.resize(pairs.i.size());
   d.pairs = std::move(pairs);

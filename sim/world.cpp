@@ -51,9 +51,11 @@ void update_neighbors(const Model& model, Data& d) {
   if (model.reorder_every > 0 && d.list_builds % static_cast<std::uint64_t>(model.reorder_every) == 0)
     reorder_spatially(d);
 
+  drop_broken_bonds(d);
   PairList fresh;
   build_pair_candidates(d.particles, model.neighbor_skin, fresh);
   merge_pair_history(d.pairs, fresh);
+  attach_bonds_to_pairs(d, fresh);
   d.pairs = std::move(fresh);
   d.pair_incidence.build(n, d.pairs.i, d.pairs.j);
   compute_pair_laws(model, d);
@@ -64,8 +66,6 @@ void update_neighbors(const Model& model, Data& d) {
   d.wall_contacts = std::move(fresh_walls);
   d.wall_incidence.build_one_sided(n, d.wall_contacts.particle);
 
-  drop_broken_bonds(d);
-  d.bond_incidence.build(n, d.bonds.i, d.bonds.j);
 
   d.position_at_build = d.particles.position;
   d.radius_at_build = d.particles.radius;
@@ -77,8 +77,7 @@ void step(const Model& model, Data& data, StageTimes* times) {
   if (!times) {
     update_neighbors(model, data);
     pack_kinematics(data);
-    compute_contact_forces(model, data);
-    compute_bond_forces(model, data);
+    compute_pair_forces(model, data);
     compute_wall_forces(model, data);
     gather_forces(model, data);
     damp_and_integrate(model, data);
@@ -93,10 +92,8 @@ void step(const Model& model, Data& data, StageTimes* times) {
     lap(times->neighbors);
     pack_kinematics(data);
     lap(times->pack);
-    compute_contact_forces(model, data);
-    lap(times->contacts);
-    compute_bond_forces(model, data);
-    lap(times->bonds);
+    compute_pair_forces(model, data);
+    lap(times->pairs);
     compute_wall_forces(model, data);
     lap(times->walls);
     gather_forces(model, data);

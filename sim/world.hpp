@@ -15,7 +15,7 @@ struct Data {
   PairList pairs;
   WallContactList wall_contacts;
   BondList bonds;
-  Incidence pair_incidence, wall_incidence, bond_incidence;
+  Incidence pair_incidence, wall_incidence;
   std::vector<Kinematics> kinematics;  // packed copy of the particles for the pair kernels
 
   // Verlet-list bookkeeping: where particles were, and how big, when the lists were built.
@@ -31,12 +31,12 @@ struct Data {
 
 // Wall-clock seconds spent in each stage, accumulated (for profiles and benchmarks).
 struct StageTimes {
-  double neighbors = 0, pack = 0, contacts = 0, bonds = 0, walls = 0, gather = 0, integrate = 0;
-  double total() const { return neighbors + pack + contacts + bonds + walls + gather + integrate; }
+  double neighbors = 0, pack = 0, pairs = 0, walls = 0, gather = 0, integrate = 0;
+  double total() const { return neighbors + pack + pairs + walls + gather + integrate; }
 };
 
-// One time step: neighbours, packing, contact forces, bond forces, wall forces, sum per
-// particle, damping and integration. With `times`, each stage is timed.
+// One time step: neighbours, packing, pair forces (contacts and bonds), wall forces, sum
+// per particle, damping and integration. With `times`, each stage is timed.
 void step(const Model& model, Data& data, StageTimes* times = nullptr);
 void run_steps(const Model& model, Data& data, std::uint64_t steps);
 
@@ -48,15 +48,17 @@ void build_wall_candidates(const Model& model, const Particles& p, WallContactLi
 void reorder_spatially(Data& data);                              // renumber.cpp
 // Removes the flagged particles and every interaction that involves them (renumber.cpp).
 void remove_particles(Data& data, const std::vector<unsigned char>& doomed);
-void compute_pair_laws(const Model& model, Data& data);          // contact_force.cpp
-void compute_contact_forces(const Model& model, Data& data);     // contact_force.cpp
-void compute_bond_forces(const Model& model, Data& data);        // bonds.cpp
+void compute_pair_laws(const Model& model, Data& data);          // pair_force.cpp
+void compute_pair_forces(const Model& model, Data& data);        // pair_force.cpp
 void compute_wall_forces(const Model& model, Data& data);        // walls.cpp
 void gather_forces(const Model& model, Data& data);              // gather.cpp
 void damp_and_integrate(const Model& model, Data& data);         // damping_integrate.cpp
 
-// Bonds (bonds.cpp): bond every pair whose gap is at most `gap_tolerance`; returns the count.
+// Bonds (bonds.cpp): bond every listed pair whose gap is at most `gap_tolerance` (call
+// update_neighbors first); returns the count.
 std::size_t install_bonds(const Model& model, Data& data, double gap_tolerance);
 void drop_broken_bonds(Data& data);
+// Points each candidate pair at its bond, adding the pairs of bonds stretched beyond the list.
+void attach_bonds_to_pairs(Data& data, PairList& pairs);
 
 }  // namespace soilbin

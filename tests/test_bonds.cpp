@@ -30,6 +30,15 @@ Pair bonded_pair() {
   return p;
 }
 
+// The result slot of the pair that carries bond 0.
+const PairResult& bond_result(const Data& d) {
+  for (std::size_t k = 0; k < d.pairs.size(); ++k)
+    if (d.pairs.bond[k] == 0) return d.pairs.result[k];
+  ADD_FAILURE() << "no pair carries the bond";
+  static const PairResult none{};
+  return none;
+}
+
 const double kArea = kPi * kR * kR;
 const double kInertia = 0.25 * kPi * kR * kR * kR * kR;
 
@@ -43,15 +52,19 @@ TEST(ParallelBond, AxialStiffnessIsKnBarTimesArea) {
   // Increments come from the relative velocity: 200 steps of stretch.
   const double stretch = speed * 200 * p.model.dt;
   // The particles' velocities reach the kernels in single precision: 1e-6 relative.
-  const Vec3 f_on_i = p.data.bonds.result[0].force_on_i.cast<double>();
+  const Vec3 f_on_i = bond_result(p.data).force_on_i.cast<double>();
   EXPECT_NEAR(f_on_i.x(), 4e5 * kArea * stretch, 1e-6 * 4e5 * kArea * stretch);
   EXPECT_NEAR(p.data.bonds.normal_force[0], -4e5 * kArea * stretch, 1e-6 * 4e5 * kArea * stretch);
   EXPECT_NEAR(f_on_i.y(), 0.0, 1e-15);
-  // Compression works the same way (bond forces act in tension and compression).
+  // Compression works the same way (bond forces act in tension and compression); now the
+  // spheres overlap too, and the pair's force is the bond's plus the contact spring's.
   p.data.particles.set_velocity(1, Vec3(-speed, 0, 0));
   run_steps(p.model, p.data, 400);
-  EXPECT_NEAR(p.data.bonds.result[0].force_on_i.x(), -4e5 * kArea * speed * 200 * p.model.dt,
-              1e-6 * 4e5 * kArea * speed * 200 * p.model.dt);
+  const double squeeze = speed * 200 * p.model.dt;          // bond: net approach over 600 steps
+  const double overlap = speed * 199 * p.model.dt;          // contact: positions before the last step
+  EXPECT_NEAR(p.data.bonds.normal_force[0], 4e5 * kArea * squeeze, 1e-6 * 4e5 * kArea * squeeze);
+  const double expected = -(4e5 * kArea * squeeze + 0.5 * 1.1e4 * overlap);
+  EXPECT_NEAR(bond_result(p.data).force_on_i.x(), expected, 1e-5 * std::abs(expected));
 }
 
 TEST(ParallelBond, BendingStiffnessIsKnBarTimesInertia) {
@@ -64,7 +77,7 @@ TEST(ParallelBond, BendingStiffnessIsKnBarTimesInertia) {
   EXPECT_NEAR(p.data.bonds.bend_moment[0].y(), 4e5 * kInertia * theta, 1e-6 * 4e5 * kInertia * theta);
   EXPECT_NEAR(p.data.bonds.shear_force[0].norm(), 0.0, 1e-15);
   // The moment on j is the opposite of that on i (no lever-arm part without shear).
-  EXPECT_NEAR(p.data.bonds.result[0].torque_on_j.y(), -4e5 * kInertia * theta, 1e-6 * 4e5 * kInertia * theta);
+  EXPECT_NEAR(bond_result(p.data).torque_on_j.y(), -4e5 * kInertia * theta, 1e-6 * 4e5 * kInertia * theta);
 }
 
 TEST(ParallelBond, TwistStiffnessIsKsBarTimesPolarInertia) {
@@ -93,7 +106,7 @@ TEST(ParallelBond, BreaksInTensionAtNormalStrength) {
   p.data.particles.set_velocity(1, Vec3(-speed, 0, 0));
   run_steps(p.model, p.data, 100);
   EXPECT_EQ(intact_bonds(p.data), 0u);
-  for (std::size_t b = 0; b < p.data.bonds.size(); ++b) EXPECT_EQ(p.data.bonds.result[b].force_on_i.norm(), 0.0f);
+  for (std::size_t k = 0; k < p.data.pairs.size(); ++k) EXPECT_EQ(p.data.pairs.result[k].force_on_i.norm(), 0.0f);
 }
 
 TEST(ParallelBond, BreaksInBendingAtNormalStrength) {

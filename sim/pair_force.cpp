@@ -1,8 +1,9 @@
-// Particle-particle contact forces: one result slot per candidate pair, computed
-// independently (so in parallel without atomics) and summed per particle later.
+// Particle-particle forces, contact and bond together: one result slot per listed pair,
+// computed independently (so in parallel without atomics) and summed per particle later.
 #include <algorithm>
 #include <cmath>
 
+#include "sim/bond_model.hpp"
 #include "sim/contact_model.hpp"
 #include "sim/world.hpp"
 
@@ -27,12 +28,14 @@ void compute_pair_laws(const Model& model, Data& d) {
   }
 }
 
-void compute_contact_forces(const Model& model, Data& d) {
+void compute_pair_forces(const Model& model, Data& d) {
   PairList& pl = d.pairs;
+  BondList& bonds = d.bonds;
   const Kinematics* kin = d.kinematics.data();
   const double dt = model.dt;
   const std::ptrdiff_t m = static_cast<std::ptrdiff_t>(pl.size());
-#pragma omp parallel for schedule(static)
+  std::size_t broken_now = 0;
+#pragma omp parallel for schedule(static) reduction(+ : broken_now)
   for (std::ptrdiff_t k = 0; k < m; ++k) {
     // The partner's line is the latency that bounds this loop: ask for it early.
     if (k + kPrefetchDistance < m) __builtin_prefetch(&kin[pl.j[k + kPrefetchDistance]]);
@@ -42,27 +45,44 @@ void compute_contact_forces(const Model& model, Data& d) {
     const Vec3 delta(b.x - a.x, b.y - a.y, b.z - a.z);
     const double reach = a.r + b.r;
     const double dist2 = delta.squaredNorm();
-    if (dist2 >= reach * reach) {
+    const std::int32_t bond = pl.bond[k];
+    const bool bonded = bond >= 0 && bonds.intact[bond];
+    const bool touching = dist2 < reach * reach;
+    if (!touching) {
       // Apart: the shear spring is forgotten, as in PFC.
-      if (pl.normal_force[k] != 0.0 || out.force_on_i.squaredNorm() != 0.0f) {
-        pl.shear[k].setZero();
-        pl.normal_force[k] = 0.0;
-        out = PairResult{};
+      pl.shear[k].setZero();
+      pl.normal_force[k] = 0.0;
+      if (!bonded) {
+        if (out.force_on_i.squaredNorm() != 0.0f || out.torque_on_i.squaredNorm() != 0.0f) out = PairResult{};
+        continue;
       }
-      continue;
     }
     const double dist = std::sqrt(dist2);
     const Vec3 n = delta * (1.0 / dist);
-    const double overlap = reach - dist;
+    const double overlap = reach - dist;  // negative across a bond's gap
+    // The contact point, and a bond's centre, sit mid-way through the overlap (or gap).
     const double arm_i = a.r - 0.5 * overlap;
     const double arm_j = b.r - 0.5 * overlap;
     const Vec3 v_rel = (b.velocity() - b.spin().cross(arm_j * n)) - (a.velocity() + a.spin().cross(arm_i * n));
-    const Vec3 f = linear_contact_force(pl.law[k], n, overlap, v_rel, dt, pl.shear[k], pl.normal_force[k]);
+    Vec3 f = Vec3::Zero(), moment = Vec3::Zero();
+    if (touching) f = linear_contact_force(pl.law[k], n, overlap, v_rel, dt, pl.shear[k], pl.normal_force[k]);
+    if (bonded) {
+      Vec3 bond_force, bond_moment;
+      if (parallel_bond_step(model.bond, bonds, static_cast<std::size_t>(bond), a.r, b.r, n, v_rel,
+                             (b.spin() - a.spin()) * dt, dt, bond_force, bond_moment)) {
+        f += bond_force;
+        moment = bond_moment;
+      } else {
+        bonds.intact[bond] = 0;
+        ++broken_now;
+      }
+    }
     const Vec3 n_cross_f = n.cross(f);
     out.force_on_i = f.cast<float>();
-    out.torque_on_i = (arm_i * n_cross_f).cast<float>();
-    out.torque_on_j = (arm_j * n_cross_f).cast<float>();
+    out.torque_on_i = (arm_i * n_cross_f + moment).cast<float>();
+    out.torque_on_j = (arm_j * n_cross_f - moment).cast<float>();
   }
+  bonds.broken_total += broken_now;
 }
 
 }  // namespace soilbin
