@@ -28,6 +28,7 @@ endif()
 # so that every build on this machine gives the same bytes.
 add_compile_options(-ffp-contract=off)
 
+add_subdirectory(geometry)
 add_subdirectory(sim)
 add_subdirectory(app)
 if(SOILBIN_TESTS)

@@ -32,7 +32,9 @@ class Table {
     else fail(*x, "key '" + where(key) + "' must be a number", "found " + type_name(*x));
     if (!std::isfinite(value) || value < lo || value > hi) {
       std::ostringstream msg;
-      msg << "key '" << where(key) << "' = " << value << " is out of range [" << lo << ", " << hi << "]";
+      msg << "key '" << where(key) << "' = " << value;
+      if (hi >= std::numeric_limits<double>::max()) msg << " must be at least " << lo;
+      else msg << " is out of range [" << lo << ", " << hi << "]";
       fail(*x, msg.str(), "out of range");
     }
     return value;

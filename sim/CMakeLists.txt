@@ -1,4 +1,5 @@
-# The DEM engine. No CGAL and no GL header may be included here.
+# The DEM engine. No CGAL and no GL header may be included here; it uses geometry's
+# CGAL-free query API for tools.
 add_library(soilbin_sim STATIC
   bed_builder.cpp
   bonds.cpp
@@ -11,8 +12,9 @@ add_library(soilbin_sim STATIC
   neighbor_grid.cpp
   renumber.cpp
   timestep.cpp
+  tool_force.cpp
   walls.cpp
   world.cpp
 )
 target_include_directories(soilbin_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(soilbin_sim PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_link_libraries(soilbin_sim PUBLIC soilbin_geometry Eigen3::Eigen OpenMP::OpenMP_CXX)

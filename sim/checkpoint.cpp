@@ -54,7 +54,7 @@ class Reader {
     const auto n = get<std::uint64_t>();
     if (n > (end_ - at_) / sizeof(T)) fail("a section is longer than the file");
     v.resize(n);
-    std::memcpy(static_cast<void*>(v.data()), bytes_.data() + at_, n * sizeof(T));
+    if (n > 0) std::memcpy(static_cast<void*>(v.data()), bytes_.data() + at_, n * sizeof(T));
     at_ += n * sizeof(T);
   }
   [[noreturn]] void fail(const std::string& why) const {
@@ -106,6 +106,12 @@ void save_checkpoint(const std::string& path, const Data& d, std::uint64_t model
   w.put<std::uint64_t>(b.broken_total);
   w.put_vector(d.position_at_build); w.put_vector(d.radius_at_build);
   w.put<std::uint8_t>(d.lists_stale ? 1 : 0);
+  w.put<std::uint64_t>(d.tools.size());
+  for (const ToolState& t : d.tools) {
+    w.put_vector(t.particle); w.put_vector(t.key); w.put_vector(t.shear);
+    for (int c = 0; c < 3; ++c) w.put(t.force[c]);
+    for (int c = 0; c < 3; ++c) w.put(t.torque[c]);
+  }
 
   std::string file(kMagic, sizeof kMagic);
   Writer head;
@@ -170,6 +176,16 @@ Data load_checkpoint(const std::string& path, std::uint64_t model_key) {
     if (m != b.i.size()) r.fail("bond sections disagree in length");
   r.get_vector(d.position_at_build); r.get_vector(d.radius_at_build);
   d.lists_stale = r.get<std::uint8_t>() != 0;
+  const auto tools = r.get<std::uint64_t>();
+  if (tools > 1024) r.fail("implausible number of tools");
+  d.tools.resize(tools);
+  for (ToolState& t : d.tools) {
+    r.get_vector(t.particle); r.get_vector(t.key); r.get_vector(t.shear);
+    for (int c = 0; c < 3; ++c) t.force[c] = r.get<double>();
+    for (int c = 0; c < 3; ++c) t.torque[c] = r.get<double>();
+    if (t.key.size() != t.particle.size() || t.shear.size() != t.particle.size())
+      r.fail("tool contact sections disagree in length");
+  }
 
   const std::size_t n = p.size();
   for (const std::size_t m : {count_of(p.velocity), count_of(p.spin), count_of(p.start), count_of(p.force), count_of(p.torque), count_of(p.radius),

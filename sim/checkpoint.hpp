@@ -8,7 +8,7 @@
 
 namespace soilbin {
 
-constexpr std::uint32_t kCheckpointVersion = 2;
+constexpr std::uint32_t kCheckpointVersion = 3;
 
 // Writes atomically: a temporary file in the same folder, flushed, then renamed.
 void save_checkpoint(const std::string& path, const Data& data, std::uint64_t model_key);

@@ -32,6 +32,8 @@ void gather_forces(const Model& model, Data& d) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     add_rows(d.pair_incidence, d.pairs.result, k, f, t);
     add_rows(d.wall_incidence, d.wall_contacts.result, k, f, t);
+    for (const ToolState& tool : d.tools)
+      if (!tool.incidence.offset.empty()) add_rows(tool.incidence, tool.result, k, f, t);
     if (p.inv_mass[k] > 0.0) f += g / p.inv_mass[k];
     p.force[k] = f;
     p.torque[k] = t;

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/tool.hpp"
 #include "sim/vec.hpp"
 
 namespace soilbin {
@@ -48,6 +49,7 @@ struct Model {
   Damping damping;
   BondParams bond;
   std::vector<Wall> walls;
+  std::vector<ToolModel> tools;
   double dt = 0.0;                 // s; set by choose_time_step or by the user (checked)
   double neighbor_skin = 0.002;    // m, Verlet list margin
   int reorder_every = 20;          // spatial reorder every this many list rebuilds (0: never)

@@ -20,6 +20,27 @@ std::uint64_t spread_bits(std::uint64_t v) {  // 21 bits -> every third bit
   return v;
 }
 
+// Renumbers a tool's contacts (dropping those of removed particles) and sorts them again
+// by (particle, key): only the identity and the shear history matter between steps.
+void renumber_tool_contacts(ToolState& tool, const std::vector<Index>& new_of, Index gone) {
+  std::vector<std::size_t> order;
+  for (std::size_t k = 0; k < tool.size(); ++k)
+    if (new_of[tool.particle[k]] != gone) order.push_back(k);
+  for (auto& q : tool.particle) q = new_of[q];
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return tool.particle[a] != tool.particle[b] ? tool.particle[a] < tool.particle[b] : tool.key[a] < tool.key[b];
+  });
+  ToolState out;
+  for (std::size_t k : order) {
+    out.particle.push_back(tool.particle[k]);
+    out.key.push_back(tool.key[k]);
+    out.shear.push_back(tool.shear[k]);
+  }
+  out.force = tool.force;
+  out.torque = tool.torque;
+  tool = std::move(out);
+}
+
 template <class T>
 void permute(std::vector<T>& v, const std::vector<Index>& order) {
   if (v.size() != order.size()) return;
@@ -110,6 +131,8 @@ void reorder_spatially(Data& d) {
   }
   wc = std::move(wsorted);
 
+  for (ToolState& tool : d.tools) renumber_tool_contacts(tool, new_of, ~Index{0});
+
   // Bonds keep their order and i < j: a swapped bond's vectors (acting on i) change sign;
   // the scalars do not (the twist is measured along n, which turns round with i and j).
   BondList& b = d.bonds;
@@ -170,6 +193,7 @@ void remove_particles(Data& d, const std::vector<unsigned char>& doomed) {
   }
   walls.resize(walls.particle.size());
   d.wall_contacts = std::move(walls);
+  for (ToolState& tool : d.tools) renumber_tool_contacts(tool, new_of, kGone);
   for (std::size_t k = 0; k < d.bonds.size(); ++k) {
     const Index a = new_of[d.bonds.i[k]], b = new_of[d.bonds.j[k]];
     if (a == kGone || b == kGone) {

@@ -79,6 +79,7 @@ void step(const Model& model, Data& data, StageTimes* times) {
     pack_kinematics(data);
     compute_pair_forces(model, data);
     compute_wall_forces(model, data);
+    compute_tool_forces(model, data);
     gather_forces(model, data);
     damp_and_integrate(model, data);
   } else {
@@ -96,6 +97,8 @@ void step(const Model& model, Data& data, StageTimes* times) {
     lap(times->pairs);
     compute_wall_forces(model, data);
     lap(times->walls);
+    compute_tool_forces(model, data);
+    lap(times->tools);
     gather_forces(model, data);
     lap(times->gather);
     damp_and_integrate(model, data);

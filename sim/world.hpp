@@ -27,16 +27,17 @@ struct Data {
   double time = 0.0;
   std::uint64_t step = 0;
   std::vector<Vec3> wall_force;  // force of the particles on each wall, this step
+  std::vector<ToolState> tools;  // one per model tool: contacts and the soil's force on it
 };
 
 // Wall-clock seconds spent in each stage, accumulated (for profiles and benchmarks).
 struct StageTimes {
-  double neighbors = 0, pack = 0, pairs = 0, walls = 0, gather = 0, integrate = 0;
-  double total() const { return neighbors + pack + pairs + walls + gather + integrate; }
+  double neighbors = 0, pack = 0, pairs = 0, walls = 0, tools = 0, gather = 0, integrate = 0;
+  double total() const { return neighbors + pack + pairs + walls + tools + gather + integrate; }
 };
 
-// One time step: neighbours, packing, pair forces (contacts and bonds), wall forces, sum
-// per particle, damping and integration. With `times`, each stage is timed.
+// One time step: neighbours, packing, pair forces (contacts and bonds), wall forces, tool
+// forces, sum per particle, damping and integration. With `times`, each stage is timed.
 void step(const Model& model, Data& data, StageTimes* times = nullptr);
 void run_steps(const Model& model, Data& data, std::uint64_t steps);
 
@@ -51,6 +52,7 @@ void remove_particles(Data& data, const std::vector<unsigned char>& doomed);
 void compute_pair_laws(const Model& model, Data& data);          // pair_force.cpp
 void compute_pair_forces(const Model& model, Data& data);        // pair_force.cpp
 void compute_wall_forces(const Model& model, Data& data);        // walls.cpp
+void compute_tool_forces(const Model& model, Data& data);        // tool_force.cpp
 void gather_forces(const Model& model, Data& data);              // gather.cpp
 void damp_and_integrate(const Model& model, Data& data);         // damping_integrate.cpp
 

@@ -1,0 +1,48 @@
+#pragma once
+// Tools: rigid triangle meshes with prescribed motion (kinematic bodies). The mesh and its
+// search tree live in the tool's own frame and never move; particles are brought into that
+// frame instead. The shear history of every sphere-tool contact is kept across steps.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "geometry/sphere_contact.hpp"
+#include "sim/contact_list.hpp"
+
+namespace soilbin {
+
+// Built once per tool: the mesh (tool frame), its topology and its triangle tree.
+struct ToolGeometry {
+  explicit ToolGeometry(TriangleMesh mesh_in_tool_frame);
+  MeshTopology topology;
+  TriangleIndex index;
+  Vec3 lo, hi;  // bounds in the tool frame
+};
+
+// Model side: what does not change during a run.
+struct ToolModel {
+  std::string name;
+  std::shared_ptr<const ToolGeometry> geometry;
+  Vec3 start = Vec3::Zero();     // where the tool frame's origin is in the bed at t = 0
+  Vec3 velocity = Vec3::Zero();  // prescribed translation, m/s
+  Vec3 mount = Vec3::Zero();     // torque reference point, in the tool frame
+  double kn = 1e9, ks = 1e9;     // the tool's own stiffness (steel), in series with the particle's
+  double friction = 0.5;
+  Vec3 origin_at(double time) const { return start + velocity * time; }
+};
+
+// Data side: this step's contacts (sorted by particle, then feature key) and the totals.
+struct ToolState {
+  std::vector<Index> particle;
+  std::vector<std::uint32_t> key;     // MeshContact::key(): patch, edge or vertex
+  std::vector<Vec3> shear;            // shear spring force on the particle
+  std::vector<double> normal_force;
+  std::vector<Vec3> point;            // contact point in the bed frame
+  std::vector<PairResult> result;     // force and torque on the particle
+  Incidence incidence;                // rows per particle, for the gather
+  Vec3 force = Vec3::Zero();          // the soil's force on the tool, N
+  Vec3 torque = Vec3::Zero();         // about the mount point, N m
+  std::size_t size() const { return particle.size(); }
+};
+
+}  // namespace soilbin

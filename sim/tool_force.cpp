@@ -1,0 +1,109 @@
+// Tool forces: each particle near a tool finds its contacts with the mesh (in the tool's
+// frame), keeps their shear history, and feels the linear contact law; the tool's totals
+// are summed over the contacts in a fixed order.
+#include <omp.h>
+
+#include <algorithm>
+
+#include "sim/contact_model.hpp"
+#include "sim/world.hpp"
+
+namespace soilbin {
+
+ToolGeometry::ToolGeometry(TriangleMesh mesh_in_tool_frame)
+    : topology(build_topology(std::move(mesh_in_tool_frame))), index(topology.mesh) {
+  topology.mesh.bounds(lo, hi);
+}
+
+namespace {
+
+// Shear stored last step for (particle, key), or zero.
+Vec3 previous_shear(const ToolState& old, Index particle, std::uint32_t key) {
+  auto lo = std::lower_bound(old.particle.begin(), old.particle.end(), particle);
+  for (auto k = static_cast<std::size_t>(lo - old.particle.begin()); k < old.size() && old.particle[k] == particle; ++k)
+    if (old.key[k] == key) return old.shear[k];
+  return Vec3::Zero();
+}
+
+struct Found {
+  std::vector<Index> particle;
+  std::vector<std::uint32_t> key;
+  std::vector<Vec3> shear, point;
+  std::vector<double> normal_force;
+  std::vector<PairResult> result;
+};
+
+}  // namespace
+
+void compute_tool_forces(const Model& model, Data& d) {
+  const Particles& p = d.particles;
+  d.tools.resize(model.tools.size());
+  for (std::size_t t = 0; t < model.tools.size(); ++t) {
+    const ToolModel& tool = model.tools[t];
+    const ToolGeometry& geo = *tool.geometry;
+    ToolState& old = d.tools[t];
+    const Vec3 origin = tool.origin_at(d.time);
+    double rmax = 0.0;
+    for (double r : p.radius) rmax = std::max(rmax, r);
+    const Vec3 lo = geo.lo + origin - Vec3::Constant(rmax), hi = geo.hi + origin + Vec3::Constant(rmax);
+
+    const int threads = omp_get_max_threads();
+    std::vector<Found> found(static_cast<std::size_t>(threads));
+    const std::size_t n = p.size();
+#pragma omp parallel num_threads(threads)
+    {
+      const int id = omp_get_thread_num(), nt = omp_get_num_threads();
+      Found& mine = found[static_cast<std::size_t>(id)];
+      std::vector<MeshContact> contacts;
+      std::vector<Index> scratch;
+      // Contiguous particle ranges per thread, joined in thread order: sorted by particle.
+      for (std::size_t k = n * id / nt; k < n * (id + 1) / nt; ++k) {
+        const Vec3& x = p.position[k];
+        if ((x.array() < lo.array()).any() || (x.array() > hi.array()).any()) continue;
+        const double r = p.radius[k];
+        sphere_mesh_contacts(geo.topology, geo.index, x - origin, r, contacts, scratch);
+        for (const MeshContact& c : contacts) {
+          const Vec3 n_to_tool = -c.normal;
+          const double overlap = r - c.distance;
+          const double arm = r - 0.5 * overlap;
+          const Vec3 v_rel = tool.velocity - (p.velocity[k] + p.spin[k].cross(arm * n_to_tool));
+          const LinearContact law = make_linear_contact(
+              in_series(p.kn[k], tool.kn), in_series(p.ks[k], tool.ks), std::min(p.friction[k], tool.friction),
+              p.inv_mass[k], p.inv_mass[k] + r * r * p.inv_inertia[k], model.damping.viscous);
+          Vec3 shear = previous_shear(old, static_cast<Index>(k), c.key());
+          double fn = 0.0;
+          const Vec3 f = linear_contact_force(law, n_to_tool, overlap, v_rel, model.dt, shear, fn);
+          PairResult res;
+          res.force_on_i = f.cast<float>();
+          res.torque_on_i = (arm * n_to_tool.cross(f)).cast<float>();
+          mine.particle.push_back(static_cast<Index>(k));
+          mine.key.push_back(c.key());
+          mine.shear.push_back(shear);
+          mine.point.push_back(c.point + origin);
+          mine.normal_force.push_back(fn);
+          mine.result.push_back(res);
+        }
+      }
+    }
+    ToolState fresh;
+    for (const Found& f : found) {
+      fresh.particle.insert(fresh.particle.end(), f.particle.begin(), f.particle.end());
+      fresh.key.insert(fresh.key.end(), f.key.begin(), f.key.end());
+      fresh.shear.insert(fresh.shear.end(), f.shear.begin(), f.shear.end());
+      fresh.point.insert(fresh.point.end(), f.point.begin(), f.point.end());
+      fresh.normal_force.insert(fresh.normal_force.end(), f.normal_force.begin(), f.normal_force.end());
+      fresh.result.insert(fresh.result.end(), f.result.begin(), f.result.end());
+    }
+    fresh.incidence.build_one_sided(n, fresh.particle);
+    // The soil's force and moment on the tool: the reaction of each contact, in list order.
+    const Vec3 mount = origin + tool.mount;
+    for (std::size_t k = 0; k < fresh.size(); ++k) {
+      const Vec3 f = fresh.result[k].force_on_i.cast<double>();
+      fresh.force -= f;
+      fresh.torque += (fresh.point[k] - mount).cross(-f);
+    }
+    d.tools[t] = std::move(fresh);
+  }
+}
+
+}  // namespace soilbin
