@@ -4,6 +4,7 @@
 find_package(CGAL REQUIRED)
 add_library(soilbin_geometry STATIC
   mesh.cpp
+  shapes.cpp
   sphere_contact.cpp
   mesh_cgal.cpp
   triangle_index.cpp

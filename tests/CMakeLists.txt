@@ -9,6 +9,7 @@ add_executable(soilbin_tests
   test_determinism.cpp
   test_checkpoint.cpp
   test_timestep.cpp
+  test_mesh_contact.cpp
 )
 target_link_libraries(soilbin_tests PRIVATE soilbin_sim GTest::gtest_main)
 include(GoogleTest)
