@@ -10,6 +10,7 @@ add_executable(soilbin_tests
   test_checkpoint.cpp
   test_timestep.cpp
   test_mesh_contact.cpp
+  test_tool.cpp
 )
 target_link_libraries(soilbin_tests PRIVATE soilbin_sim GTest::gtest_main)
 include(GoogleTest)
