@@ -13,6 +13,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iterator>
 #include <fstream>
 #include <sstream>
 
@@ -106,6 +109,32 @@ TriangleMesh read_stl(const std::string& path, double to_metres) {
       throw GeometryError("STL " + path + ": truncated or padded binary file (header says " + std::to_string(count) +
                           " triangles = " + std::to_string(84 + 50LL * count) + " bytes, the file has " +
                           std::to_string(size) + ")");
+    // Non-finite coordinates must be caught before CGAL's reader merges equal points
+    // (a NaN compares equal to anything there and would silently vanish).
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    in.clear();
+    in.seekg(0, std::ios::beg);
+    if (!ascii && size >= 84) {
+      for (std::uint32_t t = 0; t < count; ++t)
+        for (int k = 3; k < 12; ++k) {
+          float value;
+          std::memcpy(&value, bytes.data() + 84 + 50 * static_cast<std::size_t>(t) + 4 * k, 4);
+          if (!std::isfinite(value))
+            throw GeometryError("STL " + path + ": triangle " + std::to_string(t) +
+                                " has a non-finite coordinate (NaN or Inf)");
+        }
+    } else {
+      std::istringstream text(bytes);
+      std::string word;
+      while (text >> word)
+        if (word == "vertex")
+          for (int k = 0; k < 3 && text >> word; ++k) {
+            char* end = nullptr;
+            const double value = std::strtod(word.c_str(), &end);
+            if (end != word.c_str() && !std::isfinite(value))
+              throw GeometryError("STL " + path + ": a vertex has a non-finite coordinate (" + word + ")");
+          }
+    }
   }
   std::vector<std::array<double, 3>> points;
   std::vector<std::array<int, 3>> facets;

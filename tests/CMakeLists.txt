@@ -11,7 +11,9 @@ add_executable(soilbin_tests
   test_timestep.cpp
   test_mesh_contact.cpp
   test_tool.cpp
+  test_stl.cpp
 )
 target_link_libraries(soilbin_tests PRIVATE soilbin_sim GTest::gtest_main)
+target_compile_definitions(soilbin_tests PRIVATE SOILBIN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 include(GoogleTest)
 gtest_discover_tests(soilbin_tests DISCOVERY_TIMEOUT 60)
