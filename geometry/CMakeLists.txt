@@ -5,6 +5,7 @@ find_package(CGAL REQUIRED)
 add_library(soilbin_geometry STATIC
   mesh.cpp
   shapes.cpp
+  subsoiler.cpp
   sphere_contact.cpp
   mesh_cgal.cpp
   triangle_index.cpp

@@ -1,6 +1,8 @@
 #include "geometry/mesh.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <map>
 
 namespace soilbin {
 
@@ -34,6 +36,45 @@ void TriangleMesh::bounds(Vec3& lo, Vec3& hi) const {
 
 void TriangleMesh::transform(const Eigen::Matrix3d& rotation, const Vec3& translation) {
   for (Vec3& v : vertices) v = rotation * v + translation;
+}
+
+std::size_t TriangleMesh::weld(double tolerance) {
+  // Vertices closer than `tolerance` become one: a hash on a grid of that spacing, looking
+  // in the neighbouring cells too so that a pair straddling a cell boundary is not missed.
+  std::map<std::array<long long, 3>, std::vector<Index>> grid;
+  std::vector<Index> remap(vertices.size());
+  std::vector<Vec3> kept;
+  for (std::size_t v = 0; v < vertices.size(); ++v) {
+    const Vec3& x = vertices[v];
+    const std::array<long long, 3> cell{std::llround(x.x() / tolerance), std::llround(x.y() / tolerance),
+                                        std::llround(x.z() / tolerance)};
+    Index found = static_cast<Index>(kept.size());
+    for (long long dx = -1; dx <= 1 && found == kept.size(); ++dx)
+      for (long long dy = -1; dy <= 1 && found == kept.size(); ++dy)
+        for (long long dz = -1; dz <= 1 && found == kept.size(); ++dz) {
+          auto it = grid.find({cell[0] + dx, cell[1] + dy, cell[2] + dz});
+          if (it == grid.end()) continue;
+          for (Index k : it->second)
+            if ((kept[k] - x).norm() <= tolerance) {
+              found = k;
+              break;
+            }
+        }
+    if (found == kept.size()) {
+      kept.push_back(x);
+      grid[cell].push_back(found);
+    }
+    remap[v] = found;
+  }
+  std::vector<std::array<Index, 3>> out;
+  for (auto f : faces) {
+    for (auto& v : f) v = remap[v];
+    if (f[0] != f[1] && f[1] != f[2] && f[0] != f[2]) out.push_back(f);
+  }
+  const std::size_t dropped = faces.size() - out.size();
+  vertices.swap(kept);
+  faces.swap(out);
+  return dropped;
 }
 
 void TriangleMesh::scale(double factor) {

@@ -21,6 +21,10 @@ struct TriangleMesh {
   void bounds(Vec3& lo, Vec3& hi) const;
   void transform(const Eigen::Matrix3d& rotation, const Vec3& translation);  // x -> R x + t
   void scale(double factor);
+  // Merges vertices closer than `tolerance` (m) and drops the triangles this collapses
+  // (CGAL's floating-point corefinement can make one intersection point twice, a few ulps
+  // apart); returns the number of faces dropped.
+  std::size_t weld(double tolerance = 1e-9);
 };
 
 // Any failure to read, repair or accept a mesh; the message names the file when there is one.

@@ -6,6 +6,7 @@
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -250,8 +251,22 @@ TriangleMesh convex_hull(const std::vector<Vec3>& points) {
 
 TriangleMesh mesh_union(const TriangleMesh& a, const TriangleMesh& b) {
   Surface sa = to_surface(a), sb = to_surface(b), out;
-  if (!PMP::corefine_and_compute_union(sa, sb, out)) throw GeometryError("mesh union failed (corefinement)");
-  return from_surface(out);
+  if (!PMP::corefine_and_compute_union(sa, sb, out)) {
+    auto describe = [](const TriangleMesh& m) {
+      const MeshCheck c = check_mesh(m);
+      return std::string(c.closed ? "closed" : "open") + (c.self_intersecting ? ", self-intersecting" : "") +
+             (c.outward ? ", outward" : ", not outward") + ", " + std::to_string(c.degenerate_faces) + " degenerate";
+    };
+    throw GeometryError("mesh union failed (corefinement): first solid " + describe(a) + "; second " + describe(b));
+  }
+  // Coplanar contact between the parts leaves near-duplicate points and zero-area slivers:
+  // weld the points, then let CGAL collapse the slivers (edge flips and collapses).
+  TriangleMesh welded = from_surface(out);
+  welded.weld();
+  Surface clean = to_surface(welded);
+  PMP::remove_degenerate_faces(clean);
+  clean.collect_garbage();
+  return from_surface(clean);
 }
 
 }  // namespace soilbin
