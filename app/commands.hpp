@@ -15,4 +15,13 @@ struct BedOptions {
 
 int run_bed_command(const BedOptions& options);
 
+struct ToolOptions {
+  std::string scene;
+  std::string stl;     // write the mounted tool here
+  bool ascii = false;  // ASCII STL instead of binary
+  bool json = false;
+};
+
+int run_tool_command(const ToolOptions& options);
+
 }  // namespace soilbin

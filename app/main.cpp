@@ -19,9 +19,17 @@ int main(int argc, char** argv) {
   bed_cmd->add_flag("--rebuild", bed.rebuild, "build the bed even if a cached one exists");
   bed_cmd->add_flag("--quiet", bed.quiet, "no progress output");
 
+  soilbin::ToolOptions tool;
+  CLI::App* tool_cmd = app.add_subcommand("tool", "build the scene's tool, check it, and write it as STL");
+  tool_cmd->add_option("scene", tool.scene, "scene file (TOML) with a [tool] table")->required()->check(CLI::ExistingFile);
+  tool_cmd->add_option("--stl", tool.stl, "write the mounted tool (bed coordinates) to this STL file");
+  tool_cmd->add_flag("--ascii", tool.ascii, "ASCII STL instead of binary");
+  tool_cmd->add_flag("--json", tool.json, "print the description as JSON on stdout");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (bed_cmd->parsed()) return soilbin::run_bed_command(bed);
+    if (tool_cmd->parsed()) return soilbin::run_tool_command(tool);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "soilbin: %s\n", e.what());
     return 1;

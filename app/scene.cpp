@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 #include <toml.hpp>
@@ -197,6 +198,53 @@ Scene load_scene(const std::string& path) {
   Table cache = top.table("cache");
   s.cache_dir = cache.text("dir", s.cache_dir);
   cache.finish();
+
+  Table tool = top.table("tool");
+  if (tool.value()) {
+    ToolSpec& t = s.tool;
+    t.present = true;
+    t.kind = tool.text("kind", "T1");
+    const std::set<std::string> kinds = {"T1", "T2", "T3", "T4", "arc", "stl"};
+    if (!kinds.count(t.kind))
+      Table::fail(*tool.raw("kind"), "key 'tool.kind' = \"" + t.kind + "\" is not a tool", "one of T1, T2, T3, T4, arc, stl");
+    t.file = tool.text("file", "");
+    if (t.kind == "stl" && t.file.empty())
+      Table::fail(*tool.value(), "[tool] kind = \"stl\" needs a file", "add file = \"path/to/tool.stl\"");
+    if (!t.file.empty() && t.file[0] != '/') {
+      const std::string dir = path.find('/') == std::string::npos ? "." : path.substr(0, path.rfind('/'));
+      t.file = dir + "/" + t.file;
+    }
+    const std::string units = tool.text("units", "m");
+    const std::map<std::string, double> scale = {{"m", 1.0}, {"mm", 0.001}, {"cm", 0.01}, {"in", 0.0254}};
+    if (!scale.count(units)) Table::fail(*tool.raw("units"), "key 'tool.units' = \"" + units + "\" is unknown", "m, mm, cm or in");
+    t.to_metres = scale.at(units);
+    t.depth = tool.number("depth", t.kind == "arc" ? 0.30 : 0.35, 0.0, 1e3);
+    if (t.depth >= s.bed.height)
+      Table::fail(*tool.raw("depth"), "the tool is deeper than the bed", "[bed] height is " + std::to_string(s.bed.height) + " m");
+    t.speed = tool.number("speed", 0.8, 1e-6, 100.0);
+    t.lateral = tool.number("lateral", 0.0, -1e3, 1e3);
+    t.start_gap = tool.number("start_gap", 0.05, 0.0, 10.0);
+    t.kn = tool.number("kn", 1e9, 1e-6, kBig);
+    t.ks = tool.number("ks", t.kn, 0.0, kBig);
+    t.friction = tool.number("friction", 0.5, 0.0, 10.0);
+    Table shape = tool.table("shape");
+    SubsoilerParams& p = t.shape;
+    auto length = [&](const char* key, double& v) { v = shape.number(key, v, 1e-4, 10.0); };
+    auto angle = [&](const char* key, double& v) { v = shape.number(key, v, 0.1, 89.9); };
+    angle("alpha", p.alpha); angle("beta", p.beta); angle("delta", p.delta); angle("mu", p.mu);
+    angle("phi", p.phi); angle("epsilon", p.epsilon); angle("arc_lift", p.arc_lift);
+    p.gamma = shape.number("gamma", p.gamma, 1.0, 90.0);
+    length("w", p.w); length("D1", p.D1); length("D2", p.D2); length("H1", p.H1); length("L1", p.L1);
+    length("L2", p.L2); length("L3", p.L3); length("H2", p.H2); length("H3", p.H3); length("L4", p.L4);
+    length("s", p.s); length("M1", p.M1); length("M2", p.M2); length("N", p.N);
+    length("point_thickness", p.point_thickness); length("wing_thickness", p.wing_thickness);
+    length("mount_thickness", p.mount_thickness); length("arc_radius", p.arc_radius);
+    length("arc_straight", p.arc_straight); length("arc_tip_length", p.arc_tip_length);
+    length("arc_tip_width", p.arc_tip_width); length("arc_tip_thickness", p.arc_tip_thickness);
+    p.arc_segments = static_cast<int>(shape.integer("arc_segments", p.arc_segments, 2, 1000));
+    shape.finish();
+    tool.finish();
+  }
 
   top.finish();
   s.model.walls = bin_walls(s.bed.bin);

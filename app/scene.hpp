@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "geometry/subsoiler.hpp"
 #include "sim/bed_builder.hpp"
 #include "sim/model.hpp"
 
@@ -11,6 +12,21 @@ namespace soilbin {
 
 struct SceneError : std::runtime_error {
   using std::runtime_error::runtime_error;
+};
+
+// The [tool] table: a parametric subsoiler or a user's STL, and how it moves.
+struct ToolSpec {
+  bool present = false;
+  std::string kind = "T1";      // T1, T2, T3, T4, arc, or stl
+  std::string file;             // for kind = "stl", relative to the scene file
+  double to_metres = 1.0;       // units: "m" 1, "mm" 0.001, "cm" 0.01, "in" 0.0254
+  double depth = 0.35;          // m below the bed surface of the tool's lowest point
+  double speed = 0.8;           // m/s along +x
+  double lateral = 0.0;         // y of the tool frame's origin
+  double start_gap = 0.05;      // m between the tool's front and the bed (x = 0) at t = 0
+  double kn = 1e9, ks = 1e9, friction = 0.5;
+  SubsoilerParams shape;        // [tool.shape]: Table 1 symbols and the assumptions
+  int line = 0;                 // where the table starts, for messages
 };
 
 struct Scene {
@@ -21,6 +37,7 @@ struct Scene {
   double dt_requested = 0.0; // 0: dt_factor x stability limit
   int threads = 0;           // 0: OpenMP's default
   std::string cache_dir = "output/cache";
+  ToolSpec tool;
 };
 
 Scene load_scene(const std::string& path);

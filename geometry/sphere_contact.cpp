@@ -13,6 +13,31 @@ Index find_root(std::vector<Index>& parent, Index x) {
   return x;
 }
 
+// Whether the direction d (from the edge to the sphere's centre, perpendicular to the edge)
+// lies in edge e's normal cone: d = a nA + b nB with a, b >= 0 on a convex edge.
+bool in_edge_region(const MeshTopology& t, Index e, const Vec3& d, double tol) {
+  const TriangleMesh& m = t.mesh;
+  const Index fa = t.edge_faces[e][0], fb = t.edge_faces[e][1];
+  const Vec3& na = t.face_normal[fa];
+  const Vec3& nb = t.face_normal[fb];
+  const double len = d.norm();
+  const Vec3 dir = d / len;
+  if (na.cross(nb).norm() < 1e-6) return na.dot(dir) > 0.0 && (dir - na * na.dot(dir)).norm() <= 1e-9;
+  // Convex: B's third corner lies behind A's plane.
+  const Vec3 a = m.vertices[t.edge_vertices[e][0]];
+  Vec3 third = a;
+  for (int k = 0; k < 3; ++k) {
+    const Index v = m.faces[fb][k];
+    if (v != t.edge_vertices[e][0] && v != t.edge_vertices[e][1]) third = m.vertices[v];
+  }
+  if (na.dot(third - a) >= 0.0) return false;
+  // Solve dir = x na + y nb in the plane of na and nb (both perpendicular to the edge).
+  const double c = na.dot(nb), da = dir.dot(na), db = dir.dot(nb);
+  const double det = 1.0 - c * c;
+  const double x = (da - c * db) / det, y = (db - c * da) / det;
+  return x >= -tol / len && y >= -tol / len;
+}
+
 }  // namespace
 
 MeshTopology build_topology(TriangleMesh mesh) {
@@ -105,24 +130,12 @@ void sphere_mesh_contacts(const MeshTopology& t, const TriangleIndex& index, con
       out.push_back({ContactFeature::face, t.face_patch[f], p, d / dist, dist});
     } else if (region <= 3) {
       // Edge: taken once (by its first face), and only if the centre lies in the edge's own
-      // region, beyond both faces' in-plane edge normals. A flat or concave edge has none.
+      // region: the edge is convex and d is a positive mix of its two faces' normals. A flat
+      // edge counts only straight above it (where rounding gave both faces "edge"); a
+      // concave edge has no region of its own (its faces make the contacts).
       const Index e = t.face_edges[f][region - 1];
       if (t.edge_faces[e][0] != f) continue;
-      bool inside_region = true;
-      for (Index g : t.edge_faces[e]) {
-        const Vec3 a = m.vertices[t.edge_vertices[e][0]], b = m.vertices[t.edge_vertices[e][1]];
-        Vec3 across = t.face_normal[g].cross(b - a);  // in g's plane, perpendicular to the edge
-        // Point it away from g's interior: g's third corner must be on the negative side.
-        Vec3 third = Vec3::Zero();
-        for (int k = 0; k < 3; ++k) {
-          const Index v = m.faces[g][k];
-          if (v != t.edge_vertices[e][0] && v != t.edge_vertices[e][1]) third = m.vertices[v];
-        }
-        if (across.dot(third - a) > 0.0) across = -across;
-        if (d.dot(across) < -tol * across.norm()) inside_region = false;
-        if (d.dot(t.face_normal[g]) < -tol) inside_region = false;
-      }
-      if (!inside_region) continue;
+      if (!in_edge_region(t, e, d, tol)) continue;
       out.push_back({ContactFeature::edge, e, p, d / dist, dist});
     } else {
       // Vertex: taken once, and only if the centre lies behind the vertex along every edge
@@ -131,7 +144,9 @@ void sphere_mesh_contacts(const MeshTopology& t, const TriangleIndex& index, con
       if (std::any_of(out.begin(), out.end(),
                       [v](const MeshContact& k) { return k.feature == ContactFeature::vertex && k.id == v; }))
         continue;
-      bool inside_region = true;
+      bool inside_region = false;
+      for (Index e : t.vertex_edges[v])
+        for (Index g : t.edge_faces[e]) inside_region = inside_region || d.dot(t.face_normal[g]) > 0.0;
       for (Index e : t.vertex_edges[v]) {
         const Index other = t.edge_vertices[e][0] == v ? t.edge_vertices[e][1] : t.edge_vertices[e][0];
         const Vec3 along = m.vertices[other] - m.vertices[v];

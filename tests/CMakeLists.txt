@@ -12,6 +12,7 @@ add_executable(soilbin_tests
   test_mesh_contact.cpp
   test_tool.cpp
   test_stl.cpp
+  test_subsoiler.cpp
 )
 target_link_libraries(soilbin_tests PRIVATE soilbin_sim GTest::gtest_main)
 target_compile_definitions(soilbin_tests PRIVATE SOILBIN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -1,0 +1,54 @@
+#include "app/scene_tool.hpp"
+
+#include <memory>
+
+#include "geometry/stl.hpp"
+#include "geometry/subsoiler.hpp"
+
+namespace soilbin {
+
+PreparedTool prepare_tool(const Scene& scene) {
+  const ToolSpec& spec = scene.tool;
+  if (!spec.present) throw SceneError("scene " + scene.file + " has no [tool] table");
+  PreparedTool t;
+  if (spec.kind == "stl") {
+    t.mesh = read_stl(spec.file, spec.to_metres);
+    t.check = validate_tool_mesh(t.mesh, spec.file);
+    // A user's tool is put in the same frame as ours: front at x = 0, bottom at z = 0.
+    Vec3 lo, hi;
+    t.mesh.bounds(lo, hi);
+    const Vec3 shift(-hi.x(), -0.5 * (lo.y() + hi.y()), -lo.z());
+    t.mesh.transform(Eigen::Matrix3d::Identity(), shift);
+    t.mount = Vec3(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), hi.z()) + shift;
+    t.point_width = hi.y() - lo.y();
+    t.description = "user tool " + spec.file;
+  } else {
+    BuiltTool built = build_subsoiler(spec.kind, spec.shape);
+    t.mesh = std::move(built.mesh);
+    t.check = validate_tool_mesh(t.mesh, scene.file + " [tool] kind = " + spec.kind);
+    t.mount = built.mount;
+    t.point_width = built.point_width;
+    t.description = built.description;
+  }
+  Vec3 lo, hi;
+  t.mesh.bounds(lo, hi);
+  const double half_width = 0.5 * (hi.y() - lo.y());
+  if (std::abs(spec.lateral) + half_width > 0.5 * scene.bed.bin.width)
+    throw SceneError(scene.file + ": [tool] lateral = " + std::to_string(spec.lateral) + " puts the tool (" +
+                     std::to_string(2 * half_width) + " m wide) outside the bin (" +
+                     std::to_string(scene.bed.bin.width) + " m wide)");
+  if (hi.z() - lo.z() < spec.depth)
+    throw SceneError(scene.file + ": the tool is " + std::to_string(hi.z() - lo.z()) + " m tall, less than its depth " +
+                     std::to_string(spec.depth) + " m: it would be buried");
+  t.model.name = spec.kind;
+  t.model.geometry = std::make_shared<ToolGeometry>(t.mesh);
+  t.model.start = Vec3(-spec.start_gap, spec.lateral, scene.bed.height - spec.depth);
+  t.model.velocity = Vec3(spec.speed, 0.0, 0.0);
+  t.model.mount = t.mount;
+  t.model.kn = spec.kn;
+  t.model.ks = spec.ks;
+  t.model.friction = spec.friction;
+  return t;
+}
+
+}  // namespace soilbin

@@ -1,0 +1,87 @@
+// The parametric tools: valid solids whose size follows their Table 1 parameters, and on
+// which the contact search agrees with brute force.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "geometry/mesh_ops.hpp"
+#include "geometry/subsoiler.hpp"
+#include "tests/mesh_helpers.hpp"
+
+using namespace soilbin;
+using namespace soilbin::testing;
+
+namespace {
+
+const char* kKinds[] = {"T1", "T2", "T3", "T4", "arc"};
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+struct Box {
+  Vec3 lo, hi;
+};
+
+Box bounds_of(const std::string& kind, const SubsoilerParams& p) {
+  const BuiltTool t = build_subsoiler(kind, p);
+  Box b;
+  t.mesh.bounds(b.lo, b.hi);
+  return b;
+}
+
+}  // namespace
+
+TEST(Subsoiler, EveryToolIsAClosedOutwardSimpleSolid) {
+  const SubsoilerParams p;
+  for (const char* kind : kKinds) {
+    BuiltTool t = build_subsoiler(kind, p);
+    const MeshCheck before = check_mesh(t.mesh);
+    EXPECT_TRUE(before.manifold && before.closed && before.outward) << kind;
+    EXPECT_FALSE(before.self_intersecting) << kind;
+    EXPECT_EQ(before.degenerate_faces, 0u) << kind;
+    const MeshCheck after = validate_tool_mesh(t.mesh, kind);
+    EXPECT_TRUE(after.repairs.empty()) << kind << " needed a repair";
+    EXPECT_GT(after.volume, 0.0) << kind;
+    // Tool frame: the front at x = 0 and the bottom at z = 0.
+    EXPECT_NEAR(after.hi.x(), 0.0, 1e-12) << kind;
+    EXPECT_NEAR(after.lo.z(), 0.0, 1e-12) << kind;
+  }
+}
+
+TEST(Subsoiler, BoundingBoxFollowsTheParameters) {
+  const SubsoilerParams p;
+  // Lateral size: the wings' overall span for T1, the point width w otherwise.
+  EXPECT_NEAR(bounds_of("T1", p).hi.y() - bounds_of("T1", p).lo.y(), p.D2, 1e-9);
+  for (const char* kind : {"T2", "T3", "T4"}) EXPECT_NEAR(bounds_of(kind, p).hi.y() - bounds_of(kind, p).lo.y(), p.w, 1e-9);
+  EXPECT_NEAR(bounds_of("arc", p).hi.y() - bounds_of("arc", p).lo.y(), p.arc_tip_width, 1e-9);
+  // A longer straight shank part raises the top by the extra length times sin(gamma)...
+  SubsoilerParams taller = p;
+  taller.M1 += 0.1;
+  taller.M2 += 0.1;
+  EXPECT_NEAR(bounds_of("T2", taller).hi.z() - bounds_of("T2", p).hi.z(), 0.1 * std::sin(p.gamma * kDeg), 1e-9);
+  // ...and moves it back by the extra length times cos(gamma).
+  EXPECT_NEAR(bounds_of("T2", p).lo.x() - bounds_of("T2", taller).lo.x(), 0.1 * std::cos(p.gamma * kDeg), 1e-9);
+  // The calibration tool's vertical shank: the straight part adds its full length.
+  SubsoilerParams tall_arc = p;
+  tall_arc.arc_straight += 0.2;
+  EXPECT_NEAR(bounds_of("arc", tall_arc).hi.z() - bounds_of("arc", p).hi.z(), 0.2, 1e-9);
+  // A wider T1 wing span widens the tool accordingly.
+  SubsoilerParams wide = p;
+  wide.D2 = 0.2;
+  EXPECT_NEAR(bounds_of("T1", wide).hi.y() - bounds_of("T1", wide).lo.y(), 0.2, 1e-9);
+  // Wings add volume: T1 is T2 plus two wing plates.
+  const double wing_volume = build_subsoiler("T1", p).mesh.volume() - build_subsoiler("T2", p).mesh.volume();
+  EXPECT_GT(wing_volume, 2 * 0.5 * (p.D1 - p.w) * 0.02 * p.wing_thickness);
+  EXPECT_LT(wing_volume, 2 * 0.5 * (p.D2 - p.w) * 0.12 * p.wing_thickness);
+}
+
+TEST(Subsoiler, ContactSearchAgreesWithBruteForceOnEveryTool) {
+  const SubsoilerParams p;
+  std::uint64_t seed = 10;
+  for (const char* kind : kKinds) expect_matches_brute_force(build_subsoiler(kind, p).mesh, seed++);
+}
+
+TEST(Subsoiler, UnknownKindOrImpossibleShankIsRefused) {
+  SubsoilerParams p;
+  EXPECT_THROW(build_subsoiler("T9", p), GeometryError);
+  p.M2 = p.M1 + 0.1;
+  EXPECT_THROW(build_subsoiler("T1", p), GeometryError);
+}
