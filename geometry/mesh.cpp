@@ -34,6 +34,18 @@ void TriangleMesh::bounds(Vec3& lo, Vec3& hi) const {
   }
 }
 
+bool TriangleMesh::contains(const Vec3& p) const {
+  // Each triangle subtends a signed solid angle (Van Oosterom & Strackee); they add up to
+  // 4 pi inside and to 0 outside.
+  double total = 0.0;
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const Vec3 a = corner(f, 0) - p, b = corner(f, 1) - p, c = corner(f, 2) - p;
+    const double la = a.norm(), lb = b.norm(), lc = c.norm();
+    total += 2.0 * std::atan2(a.dot(b.cross(c)), la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la);
+  }
+  return total > 2.0 * 3.14159265358979323846;
+}
+
 void TriangleMesh::transform(const Eigen::Matrix3d& rotation, const Vec3& translation) {
   for (Vec3& v : vertices) v = rotation * v + translation;
 }

@@ -19,6 +19,8 @@ struct TriangleMesh {
   double area() const;
   double volume() const;  // signed: positive for an outward-oriented closed mesh
   void bounds(Vec3& lo, Vec3& hi) const;
+  // Whether p is inside this closed, outward mesh (winding number by solid angles; O(faces)).
+  bool contains(const Vec3& p) const;
   void transform(const Eigen::Matrix3d& rotation, const Vec3& translation);  // x -> R x + t
   void scale(double factor);
   // Merges vertices closer than `tolerance` (m) and drops the triangles this collapses

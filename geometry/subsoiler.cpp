@@ -193,7 +193,7 @@ BuiltTool build_subsoiler(const std::string& kind, const SubsoilerParams& p) {
     top_of_point = p.arc_tip_thickness;
     shank_x = -p.arc_tip_length + 0.5 * p.N;
     t.point_width = p.arc_tip_width;
-    t.description = "arc-shaped standard subsoiler (vertical shank, arc radius " + std::to_string(p.arc_radius) + " m)";
+    t.description = "arc-shaped standard subsoiler (vertical shank)";
   } else {
     throw GeometryError("unknown tool kind '" + kind + "' (T1, T2, T3, T4, arc or an STL file)");
   }

@@ -18,16 +18,7 @@ inline double brute_force_distance(const TriangleMesh& m, const Vec3& c) {
   return best;
 }
 
-// Inside a closed outward mesh: the solid angle it subtends is 4 pi (winding number 1).
-inline bool inside_solid(const TriangleMesh& m, const Vec3& p) {
-  double total = 0.0;
-  for (std::size_t f = 0; f < m.faces.size(); ++f) {
-    const Vec3 a = m.corner(f, 0) - p, b = m.corner(f, 1) - p, c = m.corner(f, 2) - p;
-    const double la = a.norm(), lb = b.norm(), lc = c.norm();
-    total += 2.0 * std::atan2(a.dot(b.cross(c)), la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la);
-  }
-  return total > 2.0 * 3.14159265358979323846;
-}
+inline bool inside_solid(const TriangleMesh& m, const Vec3& p) { return m.contains(p); }
 
 inline void expect_matches_brute_force(const TriangleMesh& mesh, std::uint64_t seed) {
   const MeshTopology topo = build_topology(mesh);

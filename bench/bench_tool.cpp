@@ -1,0 +1,90 @@
+// The cost of the tool stage: the scene's tool is put with its tip at mid-bin in the cached
+// bed (particles inside or touching it are removed, as if it had cut its way there), then
+// moved at its speed while every stage is timed. Build the bed first with `soilbin bed`.
+//
+//   bench_tool SCENE.toml [--steps N] [--threads T]
+#include <omp.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "app/scene_tool.hpp"
+#include "sim/checkpoint.hpp"
+#include "sim/hash.hpp"
+#include "sim/measure.hpp"
+#include "sim/timestep.hpp"
+
+using namespace soilbin;
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: bench_tool SCENE.toml [--steps N] [--threads T]\n");
+    return 2;
+  }
+  long steps = 300;
+  int threads = 1;
+  for (int a = 2; a + 1 < argc; a += 2) {
+    const std::string key = argv[a];
+    if (key == "--steps") steps = std::atol(argv[a + 1]);
+    if (key == "--threads") threads = std::atoi(argv[a + 1]);
+  }
+  try {
+    omp_set_num_threads(threads);
+    const Scene scene = load_scene(argv[1]);
+    Model model = scene.model;
+    const std::uint64_t key = fnv1a(bed_cache_text(scene.bed, model));
+    const std::string file = (std::filesystem::path(scene.cache_dir) / ("bed-" + hex64(key) + ".sbck")).string();
+    if (!std::filesystem::exists(file)) {
+      std::fprintf(stderr, "no cached bed: run `soilbin bed %s` first\n", argv[1]);
+      return 1;
+    }
+    Data d = load_checkpoint(file, key);
+    PreparedTool tool = prepare_tool(scene);
+    tool.model.start.x() = 0.5 * scene.bed.bin.length;  // tip at mid-bin
+    // Carve the tool's place out of the bed.
+    const ToolGeometry& geo = *tool.model.geometry;
+    std::vector<unsigned char> doomed(d.particles.size(), 0);
+    std::vector<MeshContact> contacts;
+    std::vector<Index> scratch;
+    for (std::size_t k = 0; k < d.particles.size(); ++k) {
+      const Vec3 c = d.particles.position[k] - tool.model.start;
+      const double r = d.particles.radius[k];
+      if ((c.array() < (geo.lo.array() - r)).any() || (c.array() > (geo.hi.array() + r)).any()) continue;
+      sphere_mesh_contacts(geo.topology, geo.index, c, r, contacts, scratch);
+      doomed[k] = !contacts.empty() || geo.topology.mesh.contains(c);
+    }
+    std::size_t removed = 0;
+    for (unsigned char x : doomed) removed += x;
+    remove_particles(d, doomed);
+    model.tools.push_back(tool.model);
+    choose_time_step(model, d, scene.bed.dt_factor, scene.dt_requested);
+    // Clock starts at 0 with the tool at its carved place.
+    d.time = 0.0;
+    run_steps(model, d, 20);
+    StageTimes times;
+    const double t0 = omp_get_wtime();
+    std::size_t tool_contacts = 0;
+    for (long s = 0; s < steps; ++s) {
+      step(model, d, &times);
+      tool_contacts += d.tools[0].size();
+    }
+    const double seconds = omp_get_wtime() - t0;
+    const double all = times.total();
+    std::printf("%s in the paper bed: %zu particles (%zu carved out), %d thread(s), %ld steps\n",
+                scene.tool.kind.c_str(), d.particles.size(), removed, threads, steps);
+    std::printf("%.2f M particle-steps/s; %.0f tool contacts per step; tool force x %.1f N\n",
+                d.particles.size() * steps / seconds / 1e6, static_cast<double>(tool_contacts) / steps,
+                d.tools[0].force.x());
+    std::printf("share of a step: tool %.1f%%, pairs %.1f%%, gather %.1f%%, integrate %.1f%%, neighbours %.1f%%, "
+                "pack %.1f%%, walls %.1f%%\n",
+                100 * times.tools / all, 100 * times.pairs / all, 100 * times.gather / all,
+                100 * times.integrate / all, 100 * times.neighbors / all, 100 * times.pack / all,
+                100 * times.walls / all);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_tool: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
