@@ -1,6 +1,8 @@
 #pragma once
 // Small scenes built directly in code for the analytic tests.
 #include <cmath>
+#include <cstring>
+#include <vector>
 
 #include "sim/measure.hpp"
 #include "sim/model.hpp"
@@ -30,6 +32,13 @@ inline Wall plane(const Vec3& normal, double offset, double kn = 1e9, double fri
   w.ks = kn;
   w.friction = friction;
   return w;
+}
+
+// Bitwise equality of two arrays (for the reproducibility tests).
+template <class T>
+bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(static_cast<const void*>(a.data()), static_cast<const void*>(b.data()),
+                                             a.size() * sizeof(T)) == 0;
 }
 
 inline double sphere_mass(double r, double density) { return density * 4.0 / 3.0 * kPi * r * r * r; }

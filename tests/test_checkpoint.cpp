@@ -15,11 +15,6 @@ using namespace soilbin::testing;
 
 namespace {
 
-template <class T>
-bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
-
 struct Fixture {
   Model model;
   Data data;

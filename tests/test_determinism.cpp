@@ -12,11 +12,6 @@ using namespace soilbin::testing;
 
 namespace {
 
-template <class T>
-bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
-
 Data build_and_run(int threads) {
   omp_set_num_threads(threads);
   BedSpec spec = small_bed_spec();
