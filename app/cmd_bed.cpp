@@ -6,12 +6,11 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "app/bed_cache.hpp"
 #include "app/commands.hpp"
-#include "app/progress.hpp"
 #include "app/scene.hpp"
 #include "sim/bed_builder.hpp"
 #include "sim/checkpoint.hpp"
-#include "sim/hash.hpp"
 #include "sim/measure.hpp"
 #include "sim/timestep.hpp"
 
@@ -19,62 +18,19 @@ namespace soilbin {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-// An upper bound of the stable step before anything is built (the six-contact floor
-// of the smallest particle), so that an impossible dt is refused at once.
-double loose_time_step_limit(const Scene& s) {
-  Model m = s.model;
-  m.walls.clear();
-  Data d;
-  const double r = 0.5 * s.bed.diameter * (1.0 - s.bed.diameter_spread);
-  d.particles.add(Vec3::Zero(), r, s.bed.material.density, s.bed.material.kn, s.bed.material.ks, 0.0);
-  return stable_time_step_limit(m, d);
-}
-
-}  // namespace
-
 int run_bed_command(const BedOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   Scene scene = load_scene(o.scene);
   const int threads = o.threads > 0 ? o.threads : scene.threads;
   if (threads > 0) omp_set_num_threads(threads);
 
-  if (scene.dt_requested > 0.0) {
-    const double limit = loose_time_step_limit(scene);
-    if (scene.dt_requested > limit)
-      throw std::invalid_argument(scene.file + ": [solver] dt = " + std::to_string(scene.dt_requested) +
-                                  " s is above the stability limit " + std::to_string(limit) +
-                                  " s; lower it or leave dt unset");
-  }
-
+  check_requested_time_step(scene);
   Model model = scene.model;
-  const std::string key_text = bed_cache_text(scene.bed, model);
-  const std::uint64_t key = fnv1a(key_text);
-  fs::create_directories(scene.cache_dir);
-  const std::string cache_file = (fs::path(scene.cache_dir) / ("bed-" + hex64(key) + ".sbck")).string();
-
-  Data data;
-  BedReport report;
-  bool cached = false;
-  if (!o.rebuild && fs::exists(cache_file)) {
-    data = load_checkpoint(cache_file, key);
-    update_neighbors(model, data);
-    report = describe_bed(scene.bed, model, data);
-    cached = true;
-  } else {
-    Progress progress(o.quiet);
-    report = build_bed(scene.bed, model, data,
-                       [&](const std::string& phase, std::uint64_t step, std::uint64_t budget, double ratio,
-                           bool finished) {
-                         char extra[64];
-                         std::snprintf(extra, sizeof extra, "ratio %.2e", ratio);
-                         progress.update(phase, step, budget, extra, phase != "expand", finished);
-                       });
-    progress.done();
-    save_checkpoint(cache_file, data, key);
-    write_file_atomically(cache_file.substr(0, cache_file.size() - 5) + ".txt", key_text);
-  }
+  ObtainedBed bed = obtain_bed(scene, model, o.rebuild, o.quiet);
+  Data& data = bed.data;
+  const BedReport& report = bed.report;
+  const bool cached = bed.cached;
+  const std::string& cache_file = bed.cache_file;
   choose_time_step(model, data, scene.bed.dt_factor, scene.dt_requested);
   const double wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 

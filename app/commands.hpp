@@ -24,4 +24,14 @@ struct ToolOptions {
 
 int run_tool_command(const ToolOptions& options);
 
+struct RunOptions {
+  std::string scene;
+  std::string out;   // default output/<folder>-<scene>
+  int threads = 0;
+  bool json = false;
+  bool quiet = false;
+};
+
+int run_run_command(const RunOptions& options);
+
 }  // namespace soilbin

@@ -26,10 +26,19 @@ int main(int argc, char** argv) {
   tool_cmd->add_flag("--ascii", tool.ascii, "ASCII STL instead of binary");
   tool_cmd->add_flag("--json", tool.json, "print the description as JSON on stdout");
 
+  soilbin::RunOptions run;
+  CLI::App* run_cmd = app.add_subcommand("run", "one pass of the scene's tool through its bed: force.csv, summary.json");
+  run_cmd->add_option("scene", run.scene, "scene file (TOML) with a [tool] table")->required()->check(CLI::ExistingFile);
+  run_cmd->add_option("--out", run.out, "output folder");
+  run_cmd->add_option("--threads", run.threads, "OpenMP threads (results do not depend on it)")->check(CLI::Range(1, 1024));
+  run_cmd->add_flag("--json", run.json, "print the summary as JSON on stdout");
+  run_cmd->add_flag("--quiet", run.quiet, "no progress output");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (bed_cmd->parsed()) return soilbin::run_bed_command(bed);
     if (tool_cmd->parsed()) return soilbin::run_tool_command(tool);
+    if (run_cmd->parsed()) return soilbin::run_run_command(run);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "soilbin: %s\n", e.what());
     return 1;

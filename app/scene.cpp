@@ -246,6 +246,18 @@ Scene load_scene(const std::string& path) {
     tool.finish();
   }
 
+  Table run = top.table("run");
+  s.run.record_every = static_cast<int>(run.integer("record_every", 10, 1, 1000000));
+  s.run.end_at = run.number("end_at", s.bed.bin.length, 0.0, 1e3);
+  s.run.stable_from = run.number("stable_from", std::min(0.7, 0.7 / 1.5 * s.bed.bin.length), -1e3, 1e3);
+  s.run.stable_to = run.number("stable_to", std::min(1.4, 1.4 / 1.5 * s.bed.bin.length), -1e3, 1e3);
+  if (s.run.stable_to <= s.run.stable_from) {
+    const toml::value* at = run.raw("stable_to") ? run.raw("stable_to") : run.raw("stable_from");
+    if (at) Table::fail(*at, "[run] stable_to must be larger than stable_from", "the window of travel for the draft");
+    throw SceneError("scene " + path + ": the default draft window does not fit this bin; set [run] stable_from and stable_to");
+  }
+  run.finish();
+
   top.finish();
   s.model.walls = bin_walls(s.bed.bin);
   return s;

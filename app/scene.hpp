@@ -29,6 +29,14 @@ struct ToolSpec {
   int line = 0;                 // where the table starts, for messages
 };
 
+// The [run] table: one pass of the tool through the bed.
+struct RunSpec {
+  int record_every = 10;      // steps between rows of force.csv
+  double stable_from = 0.7;   // m: the window of travel (tip position) where draft is averaged
+  double stable_to = 1.4;
+  double end_at = 0.0;        // m: tip position where the pass ends (0: the bin's far end)
+};
+
 struct Scene {
   std::string file;
   std::string name;
@@ -38,6 +46,7 @@ struct Scene {
   int threads = 0;           // 0: OpenMP's default
   std::string cache_dir = "output/cache";
   ToolSpec tool;
+  RunSpec run;
 };
 
 Scene load_scene(const std::string& path);

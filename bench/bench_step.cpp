@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "app/scene.hpp"
+#include "app/bed_cache.hpp"
 #include "sim/checkpoint.hpp"
 #include "sim/hash.hpp"
 #include "sim/measure.hpp"
@@ -43,13 +43,12 @@ int main(int argc, char** argv) {
   try {
     const Scene scene = load_scene(scene_path);
     Model model = scene.model;
-    const std::uint64_t key = fnv1a(bed_cache_text(scene.bed, model));
-    const std::string file = (std::filesystem::path(scene.cache_dir) / ("bed-" + hex64(key) + ".sbck")).string();
+    const std::string file = bed_cache_file(scene);
     if (!std::filesystem::exists(file)) {
       std::fprintf(stderr, "no cached bed for %s: run `soilbin bed %s` first\n", scene_path.c_str(), scene_path.c_str());
       return 1;
     }
-    const Data bed = load_checkpoint(file, key);
+    const Data bed = load_checkpoint(file);
     Data probe = bed;
     choose_time_step(model, probe, scene.bed.dt_factor, scene.dt_requested);
     std::printf("bed: %zu particles, %zu candidate pairs, %zu bonds, dt %.3g s, %ld steps per measurement\n",

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <string>
 
+#include "app/bed_cache.hpp"
 #include "app/scene_tool.hpp"
 #include "sim/checkpoint.hpp"
 #include "sim/hash.hpp"
@@ -34,13 +35,12 @@ int main(int argc, char** argv) {
     omp_set_num_threads(threads);
     const Scene scene = load_scene(argv[1]);
     Model model = scene.model;
-    const std::uint64_t key = fnv1a(bed_cache_text(scene.bed, model));
-    const std::string file = (std::filesystem::path(scene.cache_dir) / ("bed-" + hex64(key) + ".sbck")).string();
+    const std::string file = bed_cache_file(scene);
     if (!std::filesystem::exists(file)) {
       std::fprintf(stderr, "no cached bed: run `soilbin bed %s` first\n", argv[1]);
       return 1;
     }
-    Data d = load_checkpoint(file, key);
+    Data d = load_checkpoint(file);
     PreparedTool tool = prepare_tool(scene);
     tool.model.start.x() = 0.5 * scene.bed.bin.length;  // tip at mid-bin
     // Carve the tool's place out of the bed.
