@@ -30,6 +30,7 @@ add_compile_options(-ffp-contract=off)
 
 add_subdirectory(geometry)
 add_subdirectory(sim)
+add_subdirectory(render)
 add_subdirectory(app)
 if(SOILBIN_TESTS)
   enable_testing()

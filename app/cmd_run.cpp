@@ -14,6 +14,7 @@
 #include "app/commands.hpp"
 #include "app/progress.hpp"
 #include "app/scene_tool.hpp"
+#include "render/plot.hpp"
 #include "sim/checkpoint.hpp"
 #include "sim/measure.hpp"
 #include "sim/timestep.hpp"
@@ -131,6 +132,25 @@ int run_run_command(const RunOptions& o) {
   const Stats draft = window_stats(rows, from, to, [](const ForceRow& r) { return -r.fx; });
   const Stats vertical = window_stats(rows, from, to, [](const ForceRow& r) { return r.fz; });
   const Stats lateral = window_stats(rows, from, to, [](const ForceRow& r) { return r.fy; });
+  Plot plot;
+  plot.title = scene.tool.kind + " at " + std::to_string(static_cast<int>(std::lround(1000 * scene.tool.depth))) +
+               " mm, " + std::to_string(speed).substr(0, 4) + " m/s: draft against travel";
+  plot.x_label = "travel of the tool's tip (m)";
+  plot.y_label = "draft force (N)";
+  PlotSeries series;
+  series.label = scene.tool.kind;
+  for (const ForceRow& r : rows) {
+    series.x.push_back(r.tip);
+    series.y.push_back(-r.fx);
+  }
+  plot.series.push_back(std::move(series));
+  plot.shade_from = from;
+  plot.shade_to = to;
+  plot.shade_label = "stable section";
+  char mean_label[64];
+  std::snprintf(mean_label, sizeof mean_label, "mean %.0f N", draft.mean);
+  plot.lines.push_back({mean_label, draft.mean});
+  draw_plot(plot, (fs::path(out) / "force.png").string());
   const double wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   nlohmann::ordered_json j;

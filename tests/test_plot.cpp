@@ -1,0 +1,85 @@
+// Plots are real images: the right size, never a uniform frame, the data drawn where it
+// belongs (a rising line leaves its colour low on the left and high on the right).
+#include <gtest/gtest.h>
+
+#include <cairo.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "render/plot.hpp"
+
+using namespace soilbin;
+
+namespace {
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<std::uint32_t> pixels;
+  std::uint32_t at(int x, int y) const { return pixels[static_cast<std::size_t>(y) * width + x] & 0xffffffu; }
+};
+
+Image load(const std::string& path) {
+  cairo_surface_t* s = cairo_image_surface_create_from_png(path.c_str());
+  Image img;
+  if (cairo_surface_status(s) == CAIRO_STATUS_SUCCESS) {
+    img.width = cairo_image_surface_get_width(s);
+    img.height = cairo_image_surface_get_height(s);
+    const int stride = cairo_image_surface_get_stride(s);
+    const unsigned char* data = cairo_image_surface_get_data(s);
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x)
+        img.pixels.push_back(*reinterpret_cast<const std::uint32_t*>(data + y * stride + 4 * x));
+  }
+  cairo_surface_destroy(s);
+  return img;
+}
+
+// Whether a pixel of the first series' colour (a blue) lies in the given region.
+bool blue_in(const Image& img, int x0, int x1, int y0, int y1) {
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const std::uint32_t p = img.at(x, y);
+      const int r = (p >> 16) & 255, g = (p >> 8) & 255, b = p & 255;
+      if (b > 140 && r < 40 && g < 120) return true;
+    }
+  return false;
+}
+
+}  // namespace
+
+TEST(Plot, DrawsTheSeriesWhereItBelongs) {
+  Plot plot;
+  plot.title = "a rising line";
+  plot.x_label = "travel (m)";
+  plot.y_label = "force (N)";
+  PlotSeries line;
+  line.label = "T1";
+  for (int k = 0; k <= 100; ++k) {
+    line.x.push_back(0.01 * k);
+    line.y.push_back(1000.0 * 0.01 * k);
+  }
+  plot.series.push_back(line);
+  plot.shade_from = 0.4;
+  plot.shade_to = 0.8;
+  plot.lines.push_back({"mean 500 N", 500.0});
+  const std::string path = (std::filesystem::temp_directory_path() / "soilbin_plot.png").string();
+  draw_plot(plot, path);
+  const Image img = load(path);
+  ASSERT_EQ(img.width, plot.width);
+  ASSERT_EQ(img.height, plot.height);
+  std::size_t differing = 0;
+  for (std::uint32_t p : img.pixels) differing += (p & 0xffffffu) != img.pixels[0];
+  EXPECT_GT(differing, img.pixels.size() / 100) << "a nearly uniform frame";
+  // Frame: x from 100 to width - 30, y from 60 to height - 80 (plot.cpp). The line rises
+  // from the lower left to the upper right.
+  EXPECT_TRUE(blue_in(img, 100, 160, img.height - 140, img.height - 80));
+  EXPECT_TRUE(blue_in(img, img.width - 90, img.width - 30, 60, 120));
+  EXPECT_FALSE(blue_in(img, img.width - 90, img.width - 30, img.height - 140, img.height - 80));
+  std::remove(path.c_str());
+}
+
+TEST(Plot, UnwritablePathIsAnError) {
+  Plot plot;
+  EXPECT_THROW(draw_plot(plot, "/nonexistent/folder/plot.png"), std::runtime_error);
+}
