@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "app/commands.hpp"
+#include "app/study.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"soilbin: a DEM virtual soil bin for tillage tools"};
@@ -34,11 +35,26 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--json", run.json, "print the summary as JSON on stdout");
   run_cmd->add_flag("--quiet", run.quiet, "no progress output");
 
+  soilbin::StudyOptions study;
+  CLI::App* cal_cmd = app.add_subcommand("calibrate", "sweep the study's parameter on its calibration tool");
+  CLI::App* study_cmd = app.add_subcommand("study", "calibrate, then predict every point; report.md and figures");
+  for (CLI::App* c : {cal_cmd, study_cmd}) {
+    c->add_option("study", study.file, "study file (TOML)")->required()->check(CLI::ExistingFile);
+    c->add_option("--out", study.out, "output folder (default output/<study>)");
+    c->add_option("--threads", study.threads, "OpenMP threads")->check(CLI::Range(1, 1024));
+    c->add_option("--case", study.case_index, "run this case alone (0-based; for cluster array tasks)")
+        ->check(CLI::NonNegativeNumber);
+    c->add_flag("--collect", study.collect, "read finished cases and write the tables and figures");
+    c->add_flag("--quiet", study.quiet, "no progress output");
+  }
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (bed_cmd->parsed()) return soilbin::run_bed_command(bed);
     if (tool_cmd->parsed()) return soilbin::run_tool_command(tool);
     if (run_cmd->parsed()) return soilbin::run_run_command(run);
+    if (cal_cmd->parsed()) return soilbin::run_calibrate_command(study);
+    if (study_cmd->parsed()) return soilbin::run_study_command(study);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "soilbin: %s\n", e.what());
     return 1;

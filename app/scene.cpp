@@ -1,5 +1,6 @@
 #include "app/scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -69,6 +70,39 @@ class Table {
   Table table(const std::string& key) {
     const toml::value* x = take(key);
     return Table(x, name_.empty() ? key : name_ + "." + key);
+  }
+
+  std::vector<double> numbers(const std::string& key) {
+    std::vector<double> out;
+    const toml::value* x = take(key);
+    if (!x) return out;
+    if (!x->is_array()) fail(*x, "key '" + where(key) + "' must be an array of numbers", "found " + type_name(*x));
+    for (const toml::value& e : x->as_array()) {
+      if (e.is_floating()) out.push_back(e.as_floating());
+      else if (e.is_integer()) out.push_back(static_cast<double>(e.as_integer()));
+      else fail(e, "key '" + where(key) + "' must hold numbers only", "found " + type_name(e));
+    }
+    return out;
+  }
+
+  std::vector<std::string> texts(const std::string& key) {
+    std::vector<std::string> out;
+    const toml::value* x = take(key);
+    if (!x) return out;
+    if (!x->is_array()) fail(*x, "key '" + where(key) + "' must be an array of strings", "found " + type_name(*x));
+    for (const toml::value& e : x->as_array()) {
+      if (!e.is_string()) fail(e, "key '" + where(key) + "' must hold strings only", "found " + type_name(e));
+      out.push_back(e.as_string().str);
+    }
+    return out;
+  }
+
+  std::vector<std::string> keys() const {
+    std::vector<std::string> out;
+    if (v_)
+      for (const auto& kv : v_->as_table()) out.push_back(kv.first);
+    std::sort(out.begin(), out.end());
+    return out;
   }
 
   // Every key not read is an error.
@@ -261,6 +295,78 @@ Scene load_scene(const std::string& path) {
   top.finish();
   s.model.walls = bin_walls(s.bed.bin);
   return s;
+}
+
+}  // namespace soilbin
+
+namespace soilbin {
+
+namespace {
+
+std::string beside(const std::string& file, const std::string& relative) {
+  if (relative.empty() || relative[0] == '/') return relative;
+  const std::string dir = file.find('/') == std::string::npos ? "." : file.substr(0, file.rfind('/'));
+  return dir + "/" + relative;
+}
+
+}  // namespace
+
+Study load_study(const std::string& path) {
+  {
+    std::ifstream probe(path);
+    if (!probe) throw SceneError("[error] study " + path + ": cannot open the file");
+  }
+  toml::value root;
+  try {
+    root = toml::parse(path);
+  } catch (const toml::exception& e) {
+    throw SceneError(std::string("study ") + path + " is not valid TOML:\n" + e.what());
+  }
+  Study s;
+  s.file = path;
+  Table top(&root, "");
+  s.name = top.text("name", path);
+  Table cal = top.table("calibration");
+  if (!cal.value()) throw SceneError("[error] study " + path + ": needs a [calibration] table");
+  s.calibration_scene = beside(path, cal.text("scene", ""));
+  if (s.calibration_scene.empty()) Table::fail(*cal.value(), "[calibration] needs scene = \"...\"", "the calibration tool's scene");
+  s.parameter = cal.text("parameter", "kn");
+  if (s.parameter != "kn") Table::fail(*cal.raw("parameter"), "[calibration] parameter must be \"kn\"", "the only one so far");
+  s.values = cal.numbers("values");
+  if (s.values.empty()) s.values = {9.0e3, 1.0e4, 1.1e4, 1.2e4, 1.3e4};
+  for (double v : s.values)
+    if (!(v > 0)) Table::fail(*cal.raw("values"), "[calibration] values must be positive", "stiffness in N/m");
+  s.measured = cal.number("measured", 2021.0, 1e-9, 1e12);
+  s.paper_values = cal.numbers("paper");
+  if (!s.paper_values.empty() && s.paper_values.size() != s.values.size())
+    Table::fail(*cal.raw("paper"), "[calibration] paper must have one value per sweep value", "or none");
+  cal.finish();
+  Table points = top.table("points");
+  for (const std::string& name : points.keys()) {
+    Table p = points.table(name);
+    StudyPoint sp;
+    sp.name = name;
+    sp.scene = beside(path, p.text("scene", ""));
+    if (sp.scene.empty()) Table::fail(*p.value(), "[points." + name + "] needs scene = \"...\"", "the point's scene");
+    if (!p.has("measured")) Table::fail(*p.value(), "[points." + name + "] needs measured = <N>", "the measured draft");
+    sp.measured = p.number("measured", 0.0, 1e-9, 1e12);
+    sp.paper = p.number("paper", 0.0, 0.0, 1e12);
+    p.finish();
+    s.points.push_back(sp);
+  }
+  points.finish();
+  top.finish();
+  return s;
+}
+
+Scene with_parameter(Scene scene, const std::string& parameter, double value) {
+  if (parameter == "kn") {
+    scene.bed.material.kn = value;
+    scene.bed.material.ks = value;
+  } else {
+    throw SceneError("unknown study parameter '" + parameter + "'");
+  }
+  return scene;
 }
 
 }  // namespace soilbin

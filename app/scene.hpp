@@ -51,4 +51,28 @@ struct Scene {
 
 Scene load_scene(const std::string& path);
 
+// A study (DESIGN.md section 1): calibrate a parameter of the soil on one tool against a
+// measured draft, then predict the draft of other tools with the chosen value.
+struct StudyPoint {
+  std::string name;          // e.g. T1
+  std::string scene;         // its scene file
+  double measured = 0.0;     // measured draft, N
+  double paper = 0.0;        // the paper's simulated draft, N (0: none)
+};
+
+struct Study {
+  std::string file, name;
+  std::string calibration_scene;
+  std::string parameter = "kn";          // kn sets kn = ks of the particles
+  std::vector<double> values;            // the sweep
+  double measured = 0.0;                 // measured draft of the calibration tool, N
+  std::vector<double> paper_values;      // the paper's simulated drafts of the sweep (optional)
+  std::vector<StudyPoint> points;
+};
+
+Study load_study(const std::string& path);
+
+// The scene with the study's parameter set to `value` (kn: particle kn = ks = value).
+Scene with_parameter(Scene scene, const std::string& parameter, double value);
+
 }  // namespace soilbin

@@ -1,0 +1,220 @@
+// One pass of the scene's tool through its bed; the force on the tool against travel
+// (force.csv), the draft over the stable window (summary.json) and its plot (force.png).
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "app/pass.hpp"
+
+#include <fstream>
+
+#include "app/bed_cache.hpp"
+#include "app/progress.hpp"
+#include "app/scene_tool.hpp"
+#include "render/plot.hpp"
+#include "sim/checkpoint.hpp"
+#include "sim/measure.hpp"
+#include "sim/timestep.hpp"
+
+namespace soilbin {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string csv_of(const std::vector<ForceRow>& rows) {
+  std::ostringstream o;
+  o.precision(9);
+  o << "time_s,travel_m,Fx_N,Fy_N,Fz_N,Mx_Nm,My_Nm,Mz_Nm\n";
+  for (const ForceRow& r : rows)
+    o << r.time << ',' << r.tip << ',' << r.fx << ',' << r.fy << ',' << r.fz << ',' << r.mx << ',' << r.my << ','
+      << r.mz << '\n';
+  return o.str();
+}
+
+// Stops the run with the step and the particle when the state is no longer finite.
+void check_finite(const Data& d, std::uint64_t step) {
+  const Particles& p = d.particles;
+  for (std::size_t k = 0; k < p.size(); ++k)
+    if (!p.position[k].allFinite() || !p.velocity[k].allFinite()) {
+      std::ostringstream msg;
+      msg << "step " << step << ": particle " << p.id[k]
+          << " has a non-finite position or velocity; the time step is probably too large for the stiffness "
+             "(lower [solver] dt_factor) or a tool is too stiff for it";
+      throw std::runtime_error(msg.str());
+    }
+}
+
+struct Stats {
+  double mean = 0, stdev = 0;
+  std::size_t n = 0;
+};
+
+template <class Get>
+Stats window_stats(const std::vector<ForceRow>& rows, double from, double to, Get get) {
+  Stats s;
+  double sum = 0, sum2 = 0;
+  for (const ForceRow& r : rows)
+    if (r.tip >= from && r.tip <= to) {
+      const double v = get(r);
+      sum += v;
+      sum2 += v * v;
+      ++s.n;
+    }
+  if (s.n > 0) {
+    s.mean = sum / s.n;
+    s.stdev = std::sqrt(std::max(0.0, sum2 / s.n - s.mean * s.mean));
+  }
+  return s;
+}
+
+}  // namespace
+
+PassResult run_pass(const Scene& scene, const std::string& out, bool quiet) {
+  const auto t0 = std::chrono::steady_clock::now();
+  check_requested_time_step(scene);
+  const PreparedTool tool = prepare_tool(scene);
+
+  Model model = scene.model;
+  ObtainedBed bed = obtain_bed(scene, model, false, quiet);
+  Data& d = bed.data;
+  model.tools.push_back(tool.model);
+  choose_time_step(model, d, scene.bed.dt_factor, scene.dt_requested);
+  d.time = 0.0;
+  d.step = 0;
+  d.particles.start = d.particles.position;
+
+  fs::create_directories(out);
+  const std::string csv_path = (fs::path(out) / "force.csv").string();
+
+  const double speed = scene.tool.speed;
+  const double tip0 = tool.model.start.x();
+  const double end_at = scene.run.end_at;
+  const auto total_steps = static_cast<std::uint64_t>(std::ceil((end_at - tip0) / speed / model.dt));
+  std::vector<ForceRow> rows;
+  Progress progress(quiet);
+  auto last_save = std::chrono::steady_clock::now();
+  for (std::uint64_t s = 1; s <= total_steps; ++s) {
+    step(model, d);
+    if (s % static_cast<std::uint64_t>(scene.run.record_every) == 0 || s == total_steps) {
+      const ToolState& ts = d.tools[0];
+      const double tip = tool.model.origin_at(d.time).x();
+      rows.push_back({d.time, tip, ts.force.x(), ts.force.y(), ts.force.z(), ts.torque.x(), ts.torque.y(),
+                      ts.torque.z()});
+      char extra[64];
+      std::snprintf(extra, sizeof extra, "tip %.3f m, draft %.0f N", tip, -ts.force.x());
+      progress.update("pass", s, total_steps, extra, false, s == total_steps);
+    }
+    if (s % 100 == 0) check_finite(d, d.step);
+    // Keep what has been measured on disk as the run goes (a consistent file, written atomically).
+    if (std::chrono::steady_clock::now() - last_save > std::chrono::seconds(30)) {
+      write_file_atomically(csv_path, csv_of(rows));
+      last_save = std::chrono::steady_clock::now();
+    }
+  }
+  progress.done();
+  write_file_atomically(csv_path, csv_of(rows));
+
+  const double from = scene.run.stable_from, to = scene.run.stable_to;
+  const Stats draft = window_stats(rows, from, to, [](const ForceRow& r) { return -r.fx; });
+  const Stats vertical = window_stats(rows, from, to, [](const ForceRow& r) { return r.fz; });
+  const Stats lateral = window_stats(rows, from, to, [](const ForceRow& r) { return r.fy; });
+  Plot plot;
+  plot.title = scene.tool.kind + " at " + std::to_string(static_cast<int>(std::lround(1000 * scene.tool.depth))) +
+               " mm, " + std::to_string(speed).substr(0, 4) + " m/s: draft against travel";
+  plot.x_label = "travel of the tool's tip (m)";
+  plot.y_label = "draft force (N)";
+  PlotSeries series;
+  series.label = scene.tool.kind;
+  for (const ForceRow& r : rows) {
+    series.x.push_back(r.tip);
+    series.y.push_back(-r.fx);
+  }
+  plot.series.push_back(std::move(series));
+  plot.shade_from = from;
+  plot.shade_to = to;
+  plot.shade_label = "stable section";
+  char mean_label[64];
+  std::snprintf(mean_label, sizeof mean_label, "mean %.0f N", draft.mean);
+  plot.lines.push_back({mean_label, draft.mean});
+  draw_plot(plot, (fs::path(out) / "force.png").string());
+  const double wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  nlohmann::ordered_json j;
+  j["scene"] = scene.file;
+  j["tool"] = scene.tool.kind;
+  j["depth"] = scene.tool.depth;
+  j["speed"] = speed;
+  j["kn"] = scene.bed.material.kn;
+  j["particles"] = d.particles.size();
+  j["dt"] = model.dt;
+  j["steps"] = total_steps;
+  j["stable_window"] = {from, to};
+  j["stable_samples"] = draft.n;
+  j["draft_mean"] = draft.mean;
+  j["draft_std"] = draft.stdev;
+  j["vertical_mean"] = vertical.mean;
+  j["lateral_mean"] = lateral.mean;
+  j["bonds_broken"] = d.bonds.broken_total;
+  j["bed_cached"] = bed.cached;
+  j["threads"] = omp_get_max_threads();
+  j["wall_seconds"] = wall_seconds;
+  write_file_atomically((fs::path(out) / "summary.json").string(), j.dump(2) + "\n");
+  PassResult result;
+  result.rows = std::move(rows);
+  result.draft_mean = draft.mean;
+  result.draft_std = draft.stdev;
+  result.vertical_mean = vertical.mean;
+  result.lateral_mean = lateral.mean;
+  result.stable_samples = draft.n;
+  result.particles = d.particles.size();
+  result.bonds_broken = d.bonds.broken_total;
+  result.dt = model.dt;
+  result.wall_seconds = wall_seconds;
+  result.steps = total_steps;
+  result.bed_cached = bed.cached;
+  return result;
+}
+
+PassResult read_pass(const std::string& out) {
+  const std::string summary_path = (fs::path(out) / "summary.json").string();
+  const std::string csv_path = (fs::path(out) / "force.csv").string();
+  std::ifstream js(summary_path);
+  if (!js) throw std::runtime_error(summary_path + ": missing (has this case been run?)");
+  PassResult r;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(js);
+    r.draft_mean = j.at("draft_mean");
+    r.draft_std = j.at("draft_std");
+    r.vertical_mean = j.at("vertical_mean");
+    r.lateral_mean = j.at("lateral_mean");
+    r.stable_samples = j.at("stable_samples");
+    r.particles = j.at("particles");
+    r.bonds_broken = j.at("bonds_broken");
+    r.dt = j.at("dt");
+    r.steps = j.at("steps");
+    r.wall_seconds = j.at("wall_seconds");
+  } catch (const std::exception& e) {
+    throw std::runtime_error(summary_path + ": damaged (" + e.what() + ")");
+  }
+  std::ifstream csv(csv_path);
+  if (!csv) throw std::runtime_error(csv_path + ": missing");
+  std::string line;
+  std::getline(csv, line);
+  while (std::getline(csv, line)) {
+    ForceRow row{};
+    if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &row.time, &row.tip, &row.fx, &row.fy, &row.fz,
+                    &row.mx, &row.my, &row.mz) != 8)
+      throw std::runtime_error(csv_path + ": damaged line '" + line + "'");
+    r.rows.push_back(row);
+  }
+  return r;
+}
+
+}  // namespace soilbin

@@ -1,0 +1,31 @@
+#pragma once
+// One pass of a scene's tool through its bed: the core of `soilbin run`, also used by
+// the calibration and the study.
+#include <string>
+#include <vector>
+
+#include "app/scene.hpp"
+
+namespace soilbin {
+
+struct ForceRow {
+  double time, tip, fx, fy, fz, mx, my, mz;  // the soil's force and moment on the tool
+};
+
+struct PassResult {
+  std::vector<ForceRow> rows;
+  double draft_mean = 0, draft_std = 0, vertical_mean = 0, lateral_mean = 0;
+  std::size_t stable_samples = 0, particles = 0, bonds_broken = 0;
+  double dt = 0, wall_seconds = 0;
+  std::uint64_t steps = 0;
+  bool bed_cached = false;
+};
+
+// Runs the pass and writes force.csv, summary.json and force.png into `out_dir`.
+PassResult run_pass(const Scene& scene, const std::string& out_dir, bool quiet);
+
+// Reads a finished pass back from `out_dir` (summary.json and force.csv); throws naming the
+// file if it is missing or damaged.
+PassResult read_pass(const std::string& out_dir);
+
+}  // namespace soilbin

@@ -1,0 +1,109 @@
+// The study's report: tables in Markdown, figures in PNG, numbers as they came out.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numeric>
+#include <sstream>
+
+#include "app/study.hpp"
+#include "render/plot.hpp"
+#include "sim/checkpoint.hpp"
+
+namespace soilbin {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string f(const char* format, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, format, v);
+  return b;
+}
+
+Plot draft_plot(const Study& s, const std::vector<PassResult>& points, double from, double to, bool window_only) {
+  Plot plot;
+  plot.title = window_only ? "Stable section: draft against travel" : "Draft against travel distance";
+  plot.x_label = "travel of the tool's tip (m)";
+  plot.y_label = "draft force (N)";
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    PlotSeries ser;
+    ser.label = s.points[k].name + " (mean " + f("%.0f", points[k].draft_mean) + " N)";
+    for (const ForceRow& r : points[k].rows)
+      if (!window_only || (r.tip >= from && r.tip <= to)) {
+        ser.x.push_back(r.tip);
+        ser.y.push_back(-r.fx);
+      }
+    plot.series.push_back(std::move(ser));
+    if (window_only) plot.lines.push_back({s.points[k].name, points[k].draft_mean});
+  }
+  if (!window_only) {
+    plot.shade_from = from;
+    plot.shade_to = to;
+    plot.shade_label = "stable section";
+  }
+  return plot;
+}
+
+}  // namespace
+
+void write_study_report(const Study& s, const std::string& root, const std::vector<CalibrationRow>& cal, double chosen,
+                        const std::vector<PassResult>& points) {
+  const Scene first = load_scene(s.points.empty() ? s.calibration_scene : s.points[0].scene);
+  const double from = first.run.stable_from, to = first.run.stable_to;
+  draw_plot(draft_plot(s, points, from, to, false), (fs::path(root) / "fig7_draft_vs_travel.png").string());
+  draw_plot(draft_plot(s, points, from, to, true), (fs::path(root) / "fig8_stable_section.png").string());
+
+  std::ostringstream md;
+  md << "# " << s.name << "\n\n"
+     << "Produced by `soilbin study " << s.file << "`. Every number below is what this run computed; the paper's "
+     << "values (PFC3D) stand beside ours for comparison, not as targets.\n\n";
+  md << "## Calibration (Table 3)\n\n"
+     << "Calibration tool: `" << s.calibration_scene << "`, measured draft " << f("%.0f", s.measured) << " N.\n\n"
+     << "| " << s.parameter << " (N/m) | soilbin draft (N) | sd (N) | RE (%) | paper draft (N) | paper RE (%) |\n"
+     << "|---|---|---|---|---|---|\n";
+  for (const CalibrationRow& r : cal)
+    md << "| " << f("%.3g", r.value) << " | " << f("%.0f", r.draft) << " | " << f("%.0f", r.draft_std) << " | "
+       << f("%.2f", 100 * r.relative_error) << " | " << (r.paper > 0 ? f("%.0f", r.paper) : "-") << " | "
+       << (r.paper > 0 ? f("%.2f", 100 * relative_error(r.paper, s.measured)) : "-") << " |\n";
+  md << "\nChosen: **" << s.parameter << " = " << f("%.3g", chosen) << " N/m** (smallest relative error). "
+     << "The paper chose 1.1e4 N/m.\n\n![calibration](calibration.png)\n\n";
+
+  md << "## Prediction for the four points (Table 4)\n\n"
+     << "| point | soilbin draft (N) | sd (N) | measured (N) | RE (%) | paper draft (N) | paper RE (%) |\n"
+     << "|---|---|---|---|---|---|---|\n";
+  for (std::size_t k = 0; k < s.points.size(); ++k) {
+    const StudyPoint& p = s.points[k];
+    md << "| " << p.name << " | " << f("%.0f", points[k].draft_mean) << " | " << f("%.0f", points[k].draft_std) << " | "
+       << f("%.0f", p.measured) << " | " << f("%.2f", 100 * relative_error(points[k].draft_mean, p.measured)) << " | "
+       << (p.paper > 0 ? f("%.0f", p.paper) : "-") << " | "
+       << (p.paper > 0 ? f("%.2f", 100 * relative_error(p.paper, p.measured)) : "-") << " |\n";
+  }
+  // Rankings: ours, the measurements', the paper's.
+  auto ranking = [&](auto value) {
+    std::vector<std::size_t> order(s.points.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return value(a) < value(b); });
+    std::string out;
+    for (std::size_t k : order) out += (out.empty() ? "" : " < ") + s.points[k].name;
+    return out;
+  };
+  md << "\nRanking by draft: soilbin " << ranking([&](std::size_t k) { return points[k].draft_mean; })
+     << "; measured " << ranking([&](std::size_t k) { return s.points[k].measured; });
+  if (std::all_of(s.points.begin(), s.points.end(), [](const StudyPoint& p) { return p.paper > 0; }))
+    md << "; paper " << ranking([&](std::size_t k) { return s.points[k].paper; });
+  md << ".\n\n";
+  md << "| point | vertical force (N) | lateral force (N) | bonds broken | particles | steps | wall (s) |\n"
+     << "|---|---|---|---|---|---|---|\n";
+  for (std::size_t k = 0; k < s.points.size(); ++k)
+    md << "| " << s.points[k].name << " | " << f("%.0f", points[k].vertical_mean) << " | "
+       << f("%.0f", points[k].lateral_mean) << " | " << points[k].bonds_broken << " | " << points[k].particles << " | "
+       << points[k].steps << " | " << f("%.0f", points[k].wall_seconds) << " |\n";
+  md << "\n![draft against travel](fig7_draft_vs_travel.png)\n\n![stable section](fig8_stable_section.png)\n\n"
+     << "Not yet in this report: the velocity and contact-force fields on slices and the disturbed areas "
+     << "(the OSMesa renderer, issue 4).\n";
+  write_file_atomically((fs::path(root) / "report.md").string(), md.str());
+}
+
+}  // namespace soilbin

@@ -1,0 +1,90 @@
+// Scene and study files: every mistake is one clear error naming the file, the line and the key.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "app/scene.hpp"
+#include "app/study.hpp"
+
+using namespace soilbin;
+
+namespace {
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string path = (std::filesystem::temp_directory_path() / ("soilbin_" + name)).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string scene_error(const std::string& text) {
+  const std::string path = write_temp("scene.toml", text);
+  try {
+    load_scene(path);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+bool has(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+}  // namespace
+
+TEST(Scene, TheShippedScenesLoad) {
+  for (const char* f : {"quick/bed.toml", "quick/T1.toml", "quick/T2.toml", "quick/T3.toml", "quick/T4.toml",
+                        "quick/calibration.toml", "paper/bed.toml", "paper/T1.toml", "paper/calibration.toml"}) {
+    const Scene s = load_scene(std::string(SOILBIN_SCENES) + "/" + f);
+    EXPECT_GT(s.bed.bin.length, 0.0) << f;
+  }
+  const Scene paper = load_scene(std::string(SOILBIN_SCENES) + "/paper/bed.toml");
+  EXPECT_EQ(paper.bed.particles, 136612u);
+  EXPECT_DOUBLE_EQ(paper.model.bond.kn, 4e5);
+  EXPECT_DOUBLE_EQ(paper.model.damping.local, 0.7);
+  EXPECT_DOUBLE_EQ(paper.bed.material.kn, 1.1e4);
+  const Study study = load_study(std::string(SOILBIN_SCENES) + "/paper/study.toml");
+  EXPECT_EQ(study.values.size(), 5u);
+  EXPECT_DOUBLE_EQ(study.measured, 2021.0);
+  ASSERT_EQ(study.points.size(), 4u);
+  EXPECT_EQ(study.points[0].name, "T1");
+  EXPECT_DOUBLE_EQ(study.points[0].measured, 4474.0);
+}
+
+TEST(Scene, UnknownKeyNamesFileLineAndKey) {
+  const std::string e = scene_error("[bed]\nheight = 0.5\nheigth = 0.4\n");
+  EXPECT_TRUE(has(e, "unknown key 'bed.heigth'")) << e;
+  EXPECT_TRUE(has(e, "soilbin_scene.toml")) << e;
+  EXPECT_TRUE(has(e, " 3 |")) << "line number shown: " << e;
+}
+
+TEST(Scene, WrongTypesAndRangesAreRefused) {
+  EXPECT_TRUE(has(scene_error("[particles]\nfriction = \"high\"\n"), "must be a number"));
+  EXPECT_TRUE(has(scene_error("[particles]\nkn = -5\n"), "must be at least"));
+  EXPECT_TRUE(has(scene_error("[particles]\nfriction = 11\n"), "out of range"));
+  EXPECT_TRUE(has(scene_error("[bed]\nparticles = 100\nporosity = 0.4\n"), "not both"));
+  EXPECT_TRUE(has(scene_error("[bed\n"), "not valid TOML"));
+  EXPECT_TRUE(has(scene_error("[tool]\nkind = \"T9\"\n"), "is not a tool"));
+  EXPECT_TRUE(has(scene_error("[bed]\nheight = 0.5\n[tool]\ndepth = 0.6\n"), "deeper than the bed"));
+  EXPECT_TRUE(has(scene_error("[tool]\nkind = \"stl\"\n"), "needs a file"));
+  EXPECT_TRUE(has(scene_error("[tool]\nunits = \"furlong\"\n"), "is unknown"));
+  EXPECT_TRUE(has(scene_error("[run]\nstable_from = 1.0\nstable_to = 0.5\n"), "stable_to must be larger"));
+}
+
+TEST(Study, ChoosesTheSmallestRelativeError) {
+  const std::vector<CalibrationRow> rows = {{9e3, 1900, 0, relative_error(1900, 2021), 0},
+                                            {1e4, 2000, 0, relative_error(2000, 2021), 0},
+                                            {1.1e4, 2100, 0, relative_error(2100, 2021), 0}};
+  EXPECT_DOUBLE_EQ(chosen_value(rows), 1e4);
+  EXPECT_NEAR(relative_error(2063, 2021), 0.0208, 1e-4);  // the paper's Table 3, Kn = 1.1e4
+}
+
+TEST(Study, PointWithoutMeasurementIsRefused) {
+  const std::string path = write_temp("study.toml", "[calibration]\nscene = \"x.toml\"\n[points.T1]\nscene = \"T1.toml\"\n");
+  try {
+    load_study(path);
+    ADD_FAILURE() << "accepted";
+  } catch (const SceneError& e) {
+    EXPECT_TRUE(has(e.what(), "needs measured")) << e.what();
+  }
+}
