@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
   CLI::App* study_cmd = app.add_subcommand("study", "calibrate, then predict every point; report.md and figures");
   for (CLI::App* c : {cal_cmd, study_cmd}) {
     c->add_option("study", study.file, "study file (TOML)")->required()->check(CLI::ExistingFile);
-    c->add_option("--out", study.out, "output folder (default output/<study>)");
+    c->add_option("--out", study.out, "output folder (default output/<folder>-<study>)");
     c->add_option("--threads", study.threads, "OpenMP threads")->check(CLI::Range(1, 1024));
     c->add_option("--case", study.case_index, "run this case alone (0-based; for cluster array tasks)")
         ->check(CLI::NonNegativeNumber);

@@ -19,7 +19,10 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string out_dir(const Study& study, const StudyOptions& o) {
-  return o.out.empty() ? (fs::path("output") / fs::path(study.file).stem()).string() : o.out;
+  // output/<folder>-<file>, as for the other commands: quick and paper studies do not collide.
+  return o.out.empty() ? (fs::path("output") / fs::path(study.file).parent_path().filename()).string() + "-" +
+                             fs::path(study.file).stem().string()
+                       : o.out;
 }
 
 std::string case_dir(const std::string& root, const Study& s, double value) {
