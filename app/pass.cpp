@@ -16,6 +16,7 @@
 
 #include "app/bed_cache.hpp"
 #include "app/progress.hpp"
+#include "app/vtk.hpp"
 #include "app/scene_tool.hpp"
 #include "render/plot.hpp"
 #include "sim/checkpoint.hpp"
@@ -99,6 +100,16 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet) {
   const auto total_steps = static_cast<std::uint64_t>(std::ceil((end_at - tip0) / speed / model.dt));
   std::vector<ForceRow> rows;
   Progress progress(quiet);
+  // VTK frames every vtk_every metres of travel, named by the tip's position in mm.
+  double next_vtk = scene.run.vtk_every > 0 ? tip0 : 1e300;
+  auto write_vtk = [&](double tip) {
+    char name[64];
+    std::snprintf(name, sizeof name, "%s%05ld", tip < 0 ? "m" : "", std::lround(std::abs(tip) * 1000));
+    write_particles_vtk((fs::path(out) / (std::string("particles_tip") + name + ".vtk")).string(), d);
+    TriangleMesh placed = tool.mesh;
+    placed.transform(Eigen::Matrix3d::Identity(), tool.model.origin_at(d.time));
+    write_mesh_vtk((fs::path(out) / (std::string("tool_tip") + name + ".vtk")).string(), placed);
+  };
   auto last_save = std::chrono::steady_clock::now();
   for (std::uint64_t s = 1; s <= total_steps; ++s) {
     step(model, d);
@@ -112,6 +123,11 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet) {
       progress.update("pass", s, total_steps, extra, false, s == total_steps);
     }
     if (s % 100 == 0) check_finite(d, d.step);
+    const double tip_now = tool.model.origin_at(d.time).x();
+    if (tip_now >= next_vtk) {
+      write_vtk(tip_now);
+      next_vtk += scene.run.vtk_every;
+    }
     // Keep what has been measured on disk as the run goes (a consistent file, written atomically).
     if (std::chrono::steady_clock::now() - last_save > std::chrono::seconds(30)) {
       write_file_atomically(csv_path, csv_of(rows));

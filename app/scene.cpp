@@ -283,6 +283,7 @@ Scene load_scene(const std::string& path) {
   Table run = top.table("run");
   s.run.record_every = static_cast<int>(run.integer("record_every", 10, 1, 1000000));
   s.run.end_at = run.number("end_at", s.bed.bin.length, 0.0, 1e3);
+  s.run.vtk_every = run.number("vtk_every", 0.25, 0.0, 1e3);
   s.run.stable_from = run.number("stable_from", std::min(0.7, 0.7 / 1.5 * s.bed.bin.length), -1e3, 1e3);
   s.run.stable_to = run.number("stable_to", std::min(1.4, 1.4 / 1.5 * s.bed.bin.length), -1e3, 1e3);
   if (s.run.stable_to <= s.run.stable_from) {

@@ -35,6 +35,7 @@ struct RunSpec {
   double stable_from = 0.7;   // m: the window of travel (tip position) where draft is averaged
   double stable_to = 1.4;
   double end_at = 0.0;        // m: tip position where the pass ends (0: the bin's far end)
+  double vtk_every = 0.25;    // m of travel between VTK frames (0: none)
 };
 
 struct Scene {

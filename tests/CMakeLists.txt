@@ -15,6 +15,7 @@ add_executable(soilbin_tests
   test_subsoiler.cpp
   test_plot.cpp
   test_scene.cpp
+  test_vtk.cpp
 )
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO_TESTS REQUIRED IMPORTED_TARGET cairo)
