@@ -30,6 +30,7 @@ struct RunOptions {
   int threads = 0;
   bool json = false;
   bool quiet = false;
+  bool resume = false;  // continue from the output folder's checkpoint
 };
 
 int run_run_command(const RunOptions& options);

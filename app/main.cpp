@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--threads", run.threads, "OpenMP threads (results do not depend on it)")->check(CLI::Range(1, 1024));
   run_cmd->add_flag("--json", run.json, "print the summary as JSON on stdout");
   run_cmd->add_flag("--quiet", run.quiet, "no progress output");
+  run_cmd->add_flag("--resume", run.resume, "continue a killed run from its folder's checkpoint (pass.sbck)");
 
   soilbin::StudyOptions study;
   CLI::App* cal_cmd = app.add_subcommand("calibrate", "sweep the study's parameter on its calibration tool");

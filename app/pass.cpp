@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -17,6 +18,7 @@
 #include "app/bed_cache.hpp"
 #include "app/progress.hpp"
 #include "app/vtk.hpp"
+#include "sim/hash.hpp"
 #include "app/scene_tool.hpp"
 #include "render/plot.hpp"
 #include "sim/checkpoint.hpp"
@@ -77,31 +79,76 @@ Stats window_stats(const std::vector<ForceRow>& rows, double from, double to, Ge
 
 }  // namespace
 
-PassResult run_pass(const Scene& scene, const std::string& out, bool quiet) {
+namespace {
+
+// What a checkpoint keeps of the pass beyond the engine's state.
+struct PassProgress {
+  std::uint64_t step = 0;
+  double dt = 0.0, next_vtk = 0.0;
+  std::vector<ForceRow> rows;
+};
+
+std::string encode(const PassProgress& p) {
+  std::string out(reinterpret_cast<const char*>(&p.step), sizeof p.step);
+  out.append(reinterpret_cast<const char*>(&p.dt), sizeof p.dt);
+  out.append(reinterpret_cast<const char*>(&p.next_vtk), sizeof p.next_vtk);
+  out.append(reinterpret_cast<const char*>(p.rows.data()), p.rows.size() * sizeof(ForceRow));
+  return out;
+}
+
+PassProgress decode(const std::string& blob, const std::string& path) {
+  PassProgress p;
+  const std::size_t head = sizeof p.step + 2 * sizeof(double);
+  if (blob.size() < head || (blob.size() - head) % sizeof(ForceRow) != 0)
+    throw std::runtime_error("checkpoint " + path + ": not a checkpoint of a pass");
+  std::memcpy(&p.step, blob.data(), sizeof p.step);
+  std::memcpy(&p.dt, blob.data() + sizeof p.step, sizeof p.dt);
+  std::memcpy(&p.next_vtk, blob.data() + sizeof p.step + sizeof p.dt, sizeof p.next_vtk);
+  p.rows.resize((blob.size() - head) / sizeof(ForceRow));
+  if (!p.rows.empty()) std::memcpy(static_cast<void*>(p.rows.data()), blob.data() + head, blob.size() - head);
+  return p;
+}
+
+}  // namespace
+
+PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, bool resume) {
   const auto t0 = std::chrono::steady_clock::now();
   check_requested_time_step(scene);
   const PreparedTool tool = prepare_tool(scene);
 
   Model model = scene.model;
-  ObtainedBed bed = obtain_bed(scene, model, false, quiet);
-  Data& d = bed.data;
-  model.tools.push_back(tool.model);
-  choose_time_step(model, d, scene.bed.dt_factor, scene.dt_requested);
-  d.time = 0.0;
-  d.step = 0;
-  d.particles.start = d.particles.position;
-
   fs::create_directories(out);
   const std::string csv_path = (fs::path(out) / "force.csv").string();
+  const std::string checkpoint_path = (fs::path(out) / "pass.sbck").string();
+  const std::uint64_t run_key = fnv1a(scene.text) ^ 0x9e3779b97f4a7c15ULL;
+  model.tools.push_back(tool.model);
+  ObtainedBed bed;
+  PassProgress resumed;
+  if (resume) {
+    if (!fs::exists(checkpoint_path))
+      throw std::runtime_error(checkpoint_path + ": no checkpoint to resume from (the run finished, or never started)");
+    std::string blob;
+    bed.data = load_checkpoint(checkpoint_path, run_key, &blob);
+    bed.cached = true;
+    resumed = decode(blob, checkpoint_path);
+    model.dt = resumed.dt;
+  } else {
+    bed = obtain_bed(scene, model, false, quiet);
+    choose_time_step(model, bed.data, scene.bed.dt_factor, scene.dt_requested);
+    bed.data.time = 0.0;
+    bed.data.step = 0;
+    bed.data.particles.start = bed.data.particles.position;
+  }
+  Data& d = bed.data;
 
   const double speed = scene.tool.speed;
   const double tip0 = tool.model.start.x();
   const double end_at = scene.run.end_at;
   const auto total_steps = static_cast<std::uint64_t>(std::ceil((end_at - tip0) / speed / model.dt));
-  std::vector<ForceRow> rows;
+  std::vector<ForceRow> rows = resumed.rows;
   Progress progress(quiet);
   // VTK frames every vtk_every metres of travel, named by the tip's position in mm.
-  double next_vtk = scene.run.vtk_every > 0 ? tip0 : 1e300;
+  double next_vtk = resume ? resumed.next_vtk : scene.run.vtk_every > 0 ? tip0 : 1e300;
   auto write_vtk = [&](double tip) {
     char name[64];
     std::snprintf(name, sizeof name, "%s%05ld", tip < 0 ? "m" : "", std::lround(std::abs(tip) * 1000));
@@ -111,7 +158,8 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet) {
     write_mesh_vtk((fs::path(out) / (std::string("tool_tip") + name + ".vtk")).string(), placed);
   };
   auto last_save = std::chrono::steady_clock::now();
-  for (std::uint64_t s = 1; s <= total_steps; ++s) {
+  auto last_checkpoint = last_save;
+  for (std::uint64_t s = resumed.step + 1; s <= total_steps; ++s) {
     step(model, d);
     if (s % static_cast<std::uint64_t>(scene.run.record_every) == 0 || s == total_steps) {
       const ToolState& ts = d.tools[0];
@@ -129,13 +177,22 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet) {
       next_vtk += scene.run.vtk_every;
     }
     // Keep what has been measured on disk as the run goes (a consistent file, written atomically).
-    if (std::chrono::steady_clock::now() - last_save > std::chrono::seconds(30)) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_save > std::chrono::seconds(30)) {
       write_file_atomically(csv_path, csv_of(rows));
-      last_save = std::chrono::steady_clock::now();
+      last_save = now;
+    }
+    const bool by_steps = scene.run.checkpoint_every > 0 && s % static_cast<std::uint64_t>(scene.run.checkpoint_every) == 0;
+    const bool by_clock = scene.run.checkpoint_minutes > 0 &&
+                          now - last_checkpoint > std::chrono::duration<double>(60.0 * scene.run.checkpoint_minutes);
+    if ((by_steps || by_clock) && s < total_steps) {
+      save_checkpoint(checkpoint_path, d, run_key, encode({s, model.dt, next_vtk, rows}));
+      last_checkpoint = now;
     }
   }
   progress.done();
   write_file_atomically(csv_path, csv_of(rows));
+  std::remove(checkpoint_path.c_str());
 
   const double from = scene.run.stable_from, to = scene.run.stable_to;
   const Stats draft = window_stats(rows, from, to, [](const ForceRow& r) { return -r.fx; });

@@ -21,8 +21,10 @@ struct PassResult {
   bool bed_cached = false;
 };
 
-// Runs the pass and writes force.csv, summary.json and force.png into `out_dir`.
-PassResult run_pass(const Scene& scene, const std::string& out_dir, bool quiet);
+// Runs the pass and writes force.csv, summary.json and force.png into `out_dir`. While it
+// runs it keeps a checkpoint there (pass.sbck, removed at the end); with `resume` it
+// continues from that checkpoint, giving the same bytes as an uninterrupted run.
+PassResult run_pass(const Scene& scene, const std::string& out_dir, bool quiet, bool resume = false);
 
 // Reads a finished pass back from `out_dir` (summary.json and force.csv); throws naming the
 // file if it is missing or damaged.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <set>
@@ -163,6 +164,10 @@ Scene load_scene(const std::string& path) {
   }
   Scene s;
   s.file = path;
+  {
+    std::ifstream in(path, std::ios::binary);
+    s.text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
   Table top(&root, "");
   s.name = top.text("name", path);
 
@@ -284,6 +289,8 @@ Scene load_scene(const std::string& path) {
   s.run.record_every = static_cast<int>(run.integer("record_every", 10, 1, 1000000));
   s.run.end_at = run.number("end_at", s.bed.bin.length, 0.0, 1e3);
   s.run.vtk_every = run.number("vtk_every", 0.25, 0.0, 1e3);
+  s.run.checkpoint_minutes = run.number("checkpoint_minutes", 10.0, 0.0, 1e6);
+  s.run.checkpoint_every = static_cast<int>(run.integer("checkpoint_every", 0, 0, 1000000000));
   s.run.stable_from = run.number("stable_from", std::min(0.7, 0.7 / 1.5 * s.bed.bin.length), -1e3, 1e3);
   s.run.stable_to = run.number("stable_to", std::min(1.4, 1.4 / 1.5 * s.bed.bin.length), -1e3, 1e3);
   if (s.run.stable_to <= s.run.stable_from) {

@@ -36,10 +36,13 @@ struct RunSpec {
   double stable_to = 1.4;
   double end_at = 0.0;        // m: tip position where the pass ends (0: the bin's far end)
   double vtk_every = 0.25;    // m of travel between VTK frames (0: none)
+  double checkpoint_minutes = 10.0;  // wall-clock minutes between checkpoints (0: none)
+  int checkpoint_every = 0;          // also every this many steps (0: none)
 };
 
 struct Scene {
   std::string file;
+  std::string text;          // the file's bytes: a run's checkpoint is tied to them
   std::string name;
   BedSpec bed;
   Model model;               // damping, bonds, walls, lists; dt chosen later

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/checkpoint.hpp"
 #include "sim/measure.hpp"
 #include "sim/timestep.hpp"
 
@@ -101,7 +102,8 @@ std::vector<Wall> bin_walls(const BinSpec& bin) {
 std::string bed_cache_text(const BedSpec& s, const Model& m) {
   std::ostringstream o;
   o.precision(17);
-  o << "algorithm=" << kBedAlgorithmVersion << "\n"
+  // The file format is part of the key: a cached bed of another format is rebuilt, not refused.
+  o << "algorithm=" << kBedAlgorithmVersion << "\nformat=" << kCheckpointVersion << "\n"
     << "bin=" << s.bin.length << "," << s.bin.width << "," << s.bin.wall_height << "\n"
     << "height=" << s.height << "\ndiameter=" << s.diameter << "," << s.diameter_spread << "\n"
     << "particles=" << s.particles << "\nporosity=" << s.porosity << "\n"

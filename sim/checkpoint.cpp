@@ -88,7 +88,7 @@ void write_file_atomically(const std::string& path, const std::string& text) {
   }
 }
 
-void save_checkpoint(const std::string& path, const Data& d, std::uint64_t model_key) {
+void save_checkpoint(const std::string& path, const Data& d, std::uint64_t model_key, const std::string& extra) {
   Writer w;
   w.put(d.step);
   w.put(d.time);
@@ -112,6 +112,7 @@ void save_checkpoint(const std::string& path, const Data& d, std::uint64_t model
     for (int c = 0; c < 3; ++c) w.put(t.force[c]);
     for (int c = 0; c < 3; ++c) w.put(t.torque[c]);
   }
+  w.put_vector(std::vector<char>(extra.begin(), extra.end()));
 
   std::string file(kMagic, sizeof kMagic);
   Writer head;
@@ -127,7 +128,7 @@ void save_checkpoint(const std::string& path, const Data& d, std::uint64_t model
   write_file_atomically(path, file);
 }
 
-Data load_checkpoint(const std::string& path, std::uint64_t model_key) {
+Data load_checkpoint(const std::string& path, std::uint64_t model_key, std::string* extra) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("checkpoint " + path + ": cannot open");
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -186,6 +187,9 @@ Data load_checkpoint(const std::string& path, std::uint64_t model_key) {
     if (t.key.size() != t.particle.size() || t.shear.size() != t.particle.size())
       r.fail("tool contact sections disagree in length");
   }
+  std::vector<char> blob;
+  r.get_vector(blob);
+  if (extra) extra->assign(blob.begin(), blob.end());
 
   const std::size_t n = p.size();
   for (const std::size_t m : {count_of(p.velocity), count_of(p.spin), count_of(p.start), count_of(p.force), count_of(p.torque), count_of(p.radius),

@@ -8,13 +8,15 @@
 
 namespace soilbin {
 
-constexpr std::uint32_t kCheckpointVersion = 3;
+constexpr std::uint32_t kCheckpointVersion = 4;
 
-// Writes atomically: a temporary file in the same folder, flushed, then renamed.
-void save_checkpoint(const std::string& path, const Data& data, std::uint64_t model_key);
+// Writes atomically: a temporary file in the same folder, flushed, then renamed. `extra`
+// is an opaque blob saved with the state (a run's own progress), covered by the checksum.
+void save_checkpoint(const std::string& path, const Data& data, std::uint64_t model_key,
+                     const std::string& extra = std::string());
 // Throws std::runtime_error naming the file when it is missing, truncated, corrupt, of
-// another version, or (model_key != 0) made for another model.
-Data load_checkpoint(const std::string& path, std::uint64_t model_key = 0);
+// another version, or (model_key != 0) made for another model. `extra` receives the blob.
+Data load_checkpoint(const std::string& path, std::uint64_t model_key = 0, std::string* extra = nullptr);
 
 // Writes `text` to `path` atomically (used for every output file).
 void write_file_atomically(const std::string& path, const std::string& text);
