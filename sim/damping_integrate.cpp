@@ -1,6 +1,7 @@
 // Local (non-viscous) damping and central-difference integration.
 #include <cmath>
 
+#include "sim/parallel.hpp"
 #include "sim/world.hpp"
 
 namespace soilbin {
@@ -24,7 +25,7 @@ void damp_and_integrate(const Model& model, Data& d) {
   const double dt = model.dt;
   const double alpha = model.damping.local;
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > parallel_threshold())
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     if (p.inv_mass[k] > 0.0) {
       // v(t + dt/2) = v(t - dt/2) + a(t) dt, with a from the damped force.

@@ -1,5 +1,6 @@
 // Sum every interaction's result into its particles, each particle reading its own
 // rows of the incidence in a fixed order: the same bytes for any thread count.
+#include "sim/parallel.hpp"
 #include "sim/world.hpp"
 
 namespace soilbin {
@@ -27,7 +28,7 @@ void gather_forces(const Model& model, Data& d) {
   Particles& p = d.particles;
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
   const Vec3 g = model.gravity;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > parallel_threshold())
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
     add_rows(d.pair_incidence, d.pairs.result, k, f, t);

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/parallel.hpp"
 #include "sim/world.hpp"
 
 namespace soilbin {
@@ -79,7 +80,7 @@ void build_pair_candidates(const Particles& p, double skin, PairList& out) {
 
   const int threads = omp_get_max_threads();
   std::vector<std::vector<Index>> part_i(threads), part_j(threads);
-#pragma omp parallel num_threads(threads)
+#pragma omp parallel num_threads(threads) if (static_cast<std::ptrdiff_t>(n) > parallel_threshold())
   {
     const int t = omp_get_thread_num();
     const int nt = omp_get_num_threads();

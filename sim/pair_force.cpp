@@ -5,6 +5,7 @@
 
 #include "sim/bond_model.hpp"
 #include "sim/contact_model.hpp"
+#include "sim/parallel.hpp"
 #include "sim/world.hpp"
 
 namespace soilbin {
@@ -14,7 +15,7 @@ void compute_pair_laws(const Model& model, Data& d) {
   PairList& pl = d.pairs;
   const std::ptrdiff_t m = static_cast<std::ptrdiff_t>(pl.size());
   pl.law.resize(pl.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (m > parallel_threshold())
   for (std::ptrdiff_t k = 0; k < m; ++k) {
     const Index i = pl.i[k], j = pl.j[k];
     const double inv_sum = p.inv_mass[i] + p.inv_mass[j];
@@ -35,7 +36,7 @@ void compute_pair_forces(const Model& model, Data& d) {
   const double dt = model.dt;
   const std::ptrdiff_t m = static_cast<std::ptrdiff_t>(pl.size());
   std::size_t broken_now = 0;
-#pragma omp parallel for schedule(static) reduction(+ : broken_now)
+#pragma omp parallel for schedule(static) reduction(+ : broken_now) if (m > parallel_threshold())
   for (std::ptrdiff_t k = 0; k < m; ++k) {
     // The partner's line is the latency that bounds this loop: ask for it early.
     if (k + kPrefetchDistance < m) __builtin_prefetch(&kin[pl.j[k + kPrefetchDistance]]);

@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "sim/contact_model.hpp"
+#include "sim/parallel.hpp"
 #include "sim/world.hpp"
 
 namespace soilbin {
@@ -50,7 +51,7 @@ void compute_tool_forces(const Model& model, Data& d) {
     const int threads = omp_get_max_threads();
     std::vector<Found> found(static_cast<std::size_t>(threads));
     const std::size_t n = p.size();
-#pragma omp parallel num_threads(threads)
+#pragma omp parallel num_threads(threads) if (static_cast<std::ptrdiff_t>(n) > parallel_threshold())
     {
       const int id = omp_get_thread_num(), nt = omp_get_num_threads();
       Found& mine = found[static_cast<std::size_t>(id)];

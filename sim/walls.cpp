@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "sim/contact_model.hpp"
+#include "sim/parallel.hpp"
 #include "sim/world.hpp"
 
 namespace soilbin {
@@ -24,7 +25,7 @@ void compute_wall_forces(const Model& model, Data& d) {
   Particles& p = d.particles;
   WallContactList& wc = d.wall_contacts;
   const std::ptrdiff_t m = static_cast<std::ptrdiff_t>(wc.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (m > parallel_threshold())
   for (std::ptrdiff_t k = 0; k < m; ++k) {
     const Index i = wc.particle[k];
     const Wall& wall = model.walls[wc.wall[k]];

@@ -1,3 +1,4 @@
+#include "sim/parallel.hpp"
 #include "sim/world.hpp"
 
 #include <omp.h>
@@ -14,7 +15,7 @@ double skin_used(const Data& d) {
   const Particles& p = d.particles;
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
   double worst = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : worst)
+#pragma omp parallel for schedule(static) reduction(max : worst) if (n > parallel_threshold())
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     const double moved = (p.position[k] - d.position_at_build[k]).norm();
     const double grown = std::max(0.0, p.radius[k] - d.radius_at_build[k]);
@@ -30,7 +31,7 @@ void pack_kinematics(Data& d) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
   d.kinematics.resize(p.size());
   Kinematics* out = d.kinematics.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > parallel_threshold())
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     const Vec3& x = p.position[k];
     const Vec3& v = p.velocity[k];

@@ -8,6 +8,7 @@
 #include <iterator>
 
 #include "sim/checkpoint.hpp"
+#include "sim/parallel.hpp"
 #include "tests/small_bed.hpp"
 
 using namespace soilbin;
@@ -39,6 +40,8 @@ std::string temp_path(const char* name) {
 }  // namespace
 
 TEST(Checkpoint, ResumedRunIsBitwiseIdentical) {
+  const std::ptrdiff_t threshold = parallel_threshold();
+  parallel_threshold() = 0;  // the parallel paths too
   Fixture a = shaken_bed();
   Fixture b = a;
   run_steps(a.model, a.data, 1000);
@@ -55,6 +58,7 @@ TEST(Checkpoint, ResumedRunIsBitwiseIdentical) {
   EXPECT_TRUE(same_bytes(resumed.particles.spin, a.data.particles.spin));
   EXPECT_TRUE(same_bytes(resumed.pairs.shear, a.data.pairs.shear));
   EXPECT_TRUE(same_bytes(resumed.bonds.shear_force, a.data.bonds.shear_force));
+  parallel_threshold() = threshold;
   std::remove(path.c_str());
 }
 

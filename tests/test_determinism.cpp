@@ -5,6 +5,7 @@
 
 #include <cstring>
 
+#include "sim/parallel.hpp"
 #include "tests/small_bed.hpp"
 
 using namespace soilbin;
@@ -31,9 +32,13 @@ Data build_and_run(int threads) {
 
 TEST(Determinism, OneAndTwoThreadsGiveIdenticalBytes) {
   const int before = omp_get_max_threads();
+  // Small as it is, this bed must run through the parallel loops.
+  const std::ptrdiff_t threshold = parallel_threshold();
+  parallel_threshold() = 0;
   const Data one = build_and_run(1);
   const Data two = build_and_run(2);
   omp_set_num_threads(before);
+  parallel_threshold() = threshold;
   EXPECT_GT(one.bonds.size(), 0u);
   EXPECT_TRUE(same_bytes(one.particles.position, two.particles.position));
   EXPECT_TRUE(same_bytes(one.particles.velocity, two.particles.velocity));
