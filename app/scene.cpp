@@ -149,19 +149,23 @@ class Table {
 
 constexpr double kBig = std::numeric_limits<double>::max();
 
+// Parses a TOML file; `what` ("scene", "study") names it in the errors.
+toml::value parse_file(const std::string& path, const char* what) {
+  {
+    std::ifstream probe(path);
+    if (!probe) throw SceneError(std::string("[error] ") + what + " " + path + ": cannot open the file");
+  }
+  try {
+    return toml::parse(path);
+  } catch (const toml::exception& e) {
+    throw SceneError(std::string(what) + " " + path + " is not valid TOML:\n" + e.what());
+  }
+}
+
 }  // namespace
 
 Scene load_scene(const std::string& path) {
-  {
-    std::ifstream probe(path);
-    if (!probe) throw SceneError("[error] scene " + path + ": cannot open the file");
-  }
-  toml::value root;
-  try {
-    root = toml::parse(path);
-  } catch (const toml::exception& e) {
-    throw SceneError(std::string("scene ") + path + " is not valid TOML:\n" + e.what());
-  }
+  const toml::value root = parse_file(path, "scene");
   Scene s;
   s.file = path;
   {
@@ -320,16 +324,7 @@ std::string beside(const std::string& file, const std::string& relative) {
 }  // namespace
 
 Study load_study(const std::string& path) {
-  {
-    std::ifstream probe(path);
-    if (!probe) throw SceneError("[error] study " + path + ": cannot open the file");
-  }
-  toml::value root;
-  try {
-    root = toml::parse(path);
-  } catch (const toml::exception& e) {
-    throw SceneError(std::string("study ") + path + " is not valid TOML:\n" + e.what());
-  }
+  const toml::value root = parse_file(path, "study");
   Study s;
   s.file = path;
   Table top(&root, "");
