@@ -8,8 +8,19 @@
 namespace soilbin {
 
 std::size_t install_bonds(const Model& model, Data& d, double gap_tolerance) {
-  (void)model;
   const Particles& p = d.particles;
+  if (gap_tolerance > model.neighbor_skin) {
+    // The list does not reach that far: bond from a wider candidate list, and let the next
+    // rebuild attach the new bonds to the ordinary list.
+    PairList wide;
+    build_pair_candidates(p, gap_tolerance, wide);
+    merge_pair_history(d.pairs, wide);
+    attach_bonds_to_pairs(d, wide);
+    d.pairs = std::move(wide);
+    d.pair_incidence.build(p.size(), d.pairs.i, d.pairs.j);
+    compute_pair_laws(model, d);
+    d.lists_stale = true;
+  }
   std::size_t added = 0;
   for (std::size_t k = 0; k < d.pairs.size(); ++k) {
     if (d.pairs.bond[k] >= 0) continue;  // already bonded

@@ -186,6 +186,9 @@ Data load_checkpoint(const std::string& path, std::uint64_t model_key, std::stri
     for (int c = 0; c < 3; ++c) t.torque[c] = r.get<double>();
     if (t.key.size() != t.particle.size() || t.shear.size() != t.particle.size())
       r.fail("tool contact sections disagree in length");
+    t.point.assign(t.particle.size(), Vec3::Zero());
+    t.normal_force.assign(t.particle.size(), 0.0);
+    t.result.assign(t.particle.size(), PairResult{});
   }
   std::vector<char> blob;
   r.get_vector(blob);
@@ -197,12 +200,16 @@ Data load_checkpoint(const std::string& path, std::uint64_t model_key, std::stri
                               count_of(p.friction), count_of(p.id)})
     if (m != n) r.fail("particle sections disagree in length");
   for (std::size_t k = 0; k < d.pairs.size(); ++k)
-    if (d.pairs.i[k] >= n || d.pairs.j[k] >= n || d.pairs.bond[k] >= static_cast<std::int64_t>(b.size()))
+    if (d.pairs.i[k] >= n || d.pairs.j[k] >= n || d.pairs.bond[k] < -1 ||
+        d.pairs.bond[k] >= static_cast<std::int64_t>(b.size()))
       r.fail("a contact names a particle or bond that does not exist");
   for (std::size_t k = 0; k < d.wall_contacts.size(); ++k)
     if (d.wall_contacts.particle[k] >= n) r.fail("a wall contact names a particle that does not exist");
   for (std::size_t k = 0; k < b.size(); ++k)
     if (b.i[k] >= n || b.j[k] >= n) r.fail("a bond names a particle that does not exist");
+  for (const ToolState& t : d.tools)
+    for (Index q : t.particle)
+      if (q >= n) r.fail("a tool contact names a particle that does not exist");
   d.pair_incidence.build(n, d.pairs.i, d.pairs.j);
   d.wall_incidence.build_one_sided(n, d.wall_contacts.particle);
   return d;

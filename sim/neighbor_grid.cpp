@@ -37,9 +37,9 @@ Grid build_grid(const Particles& p, double skin) {
   double rmax = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
     const Vec3& x = p.position[k];
-    if (!std::isfinite(x.x()) || !std::isfinite(x.y()) || !std::isfinite(x.z()))
+    if (!std::isfinite(x.x()) || !std::isfinite(x.y()) || !std::isfinite(x.z()) || x.cwiseAbs().maxCoeff() > 1e6)
       throw std::runtime_error("particle " + std::to_string(p.id[k]) +
-                               " has a non-finite position: the time step is probably unstable");
+                               " has a non-finite or runaway position: the time step is probably unstable");
     lo = lo.cwiseMin(x);
     hi = hi.cwiseMax(x);
     rmax = std::max(rmax, p.radius[k]);

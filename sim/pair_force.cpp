@@ -54,7 +54,10 @@ void compute_pair_forces(const Model& model, Data& d) {
       pl.shear[k].setZero();
       pl.normal_force[k] = 0.0;
       if (!bonded) {
-        if (out.force_on_i.squaredNorm() != 0.0f || out.torque_on_i.squaredNorm() != 0.0f) out = PairResult{};
+        // Cleared only when needed (most listed pairs stay apart, and stay zero).
+        if ((out.force_on_i.array() != 0.0f).any() || (out.torque_on_i.array() != 0.0f).any() ||
+            (out.torque_on_j.array() != 0.0f).any())
+          out = PairResult{};
         continue;
       }
     }

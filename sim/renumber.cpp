@@ -36,6 +36,10 @@ void renumber_tool_contacts(ToolState& tool, const std::vector<Index>& new_of, I
     out.key.push_back(tool.key[k]);
     out.shear.push_back(tool.shear[k]);
   }
+  // The per-step parts are recomputed by the next tool stage; keep their lengths consistent.
+  out.point.assign(out.particle.size(), Vec3::Zero());
+  out.normal_force.assign(out.particle.size(), 0.0);
+  out.result.assign(out.particle.size(), PairResult{});
   out.force = tool.force;
   out.torque = tool.torque;
   tool = std::move(out);

@@ -7,25 +7,32 @@
 
 namespace soilbin {
 
-double stable_time_step_limit(const Model& model, Data& d) {
+TimeStepLimits time_step_limits(const Model& model, Data& d) {
   update_neighbors(model, d);
   const Particles& p = d.particles;
   const std::size_t n = p.size();
-  std::vector<double> k_sum(n, 0.0);
+  // Per particle: translational springs (the larger of kn and ks of each contact), rotational
+  // springs (ks r^2 of each contact, the bonds' bending and twist), and the contact count.
+  std::vector<double> k_move(n, 0.0), k_turn(n, 0.0);
   std::vector<int> touching(n, 0);
   for (std::size_t k = 0; k < d.pairs.size(); ++k) {
     const Index i = d.pairs.i[k], j = d.pairs.j[k];
     const double reach = p.radius[i] + p.radius[j];
     if ((p.position[j] - p.position[i]).squaredNorm() >= reach * reach) continue;
-    const double kc = std::max(in_series(p.kn[i], p.kn[j]), in_series(p.ks[i], p.ks[j]));
-    k_sum[i] += kc; k_sum[j] += kc;
+    const double ks = in_series(p.ks[i], p.ks[j]);
+    const double kc = std::max(in_series(p.kn[i], p.kn[j]), ks);
+    k_move[i] += kc; k_move[j] += kc;
+    k_turn[i] += ks * p.radius[i] * p.radius[i];
+    k_turn[j] += ks * p.radius[j] * p.radius[j];
     ++touching[i]; ++touching[j];
   }
   for (std::size_t k = 0; k < d.wall_contacts.size(); ++k) {
     const Index i = d.wall_contacts.particle[k];
     const Wall& w = model.walls[d.wall_contacts.wall[k]];
     if (w.distance(p.position[i]) >= p.radius[i]) continue;
-    k_sum[i] += std::max(in_series(p.kn[i], w.kn), in_series(p.ks[i], w.ks));
+    const double ks = in_series(p.ks[i], w.ks);
+    k_move[i] += std::max(in_series(p.kn[i], w.kn), ks);
+    k_turn[i] += ks * p.radius[i] * p.radius[i];
     ++touching[i];
   }
   constexpr double kPi = 3.14159265358979323846;
@@ -33,34 +40,49 @@ double stable_time_step_limit(const Model& model, Data& d) {
     if (!d.bonds.intact[b]) continue;
     const Index i = d.bonds.i[b], j = d.bonds.j[b];
     const double r = model.bond.radius_multiplier * std::min(p.radius[i], p.radius[j]);
-    const double kb = std::max(model.bond.kn, model.bond.ks) * kPi * r * r;
-    k_sum[i] += kb; k_sum[j] += kb;
+    const double area = kPi * r * r, inertia = 0.25 * area * r * r;
+    const double kb = std::max(model.bond.kn, model.bond.ks) * area;
+    const double kt = std::max(model.bond.kn * inertia, 2.0 * model.bond.ks * inertia);
+    k_move[i] += kb; k_move[j] += kb;
+    k_turn[i] += kt + model.bond.ks * area * p.radius[i] * p.radius[i];
+    k_turn[j] += kt + model.bond.ks * area * p.radius[j] * p.radius[j];
   }
-  double limit = 1e300;
+  TimeStepLimits out{1e300, 1e300};
   for (std::size_t i = 0; i < n; ++i) {
     if (p.inv_mass[i] <= 0.0) continue;
     const int missing = std::max(0, 6 - touching[i]);
-    const double k = k_sum[i] + missing * std::max(in_series(p.kn[i], p.kn[i]), in_series(p.ks[i], p.ks[i]));
-    if (k > 0.0) limit = std::min(limit, std::sqrt(1.0 / (p.inv_mass[i] * k)));
+    const double kn_self = in_series(p.kn[i], p.kn[i]), ks_self = in_series(p.ks[i], p.ks[i]);
+    const double km = k_move[i] + missing * std::max(kn_self, ks_self);
+    const double kr = k_turn[i] + missing * ks_self * p.radius[i] * p.radius[i];
+    if (km > 0.0) out.estimate = std::min(out.estimate, std::sqrt(1.0 / (p.inv_mass[i] * km)));
+    if (kr > 0.0) out.stable = std::min(out.stable, std::sqrt(1.0 / (p.inv_inertia[i] * kr)));
   }
-  return limit;
+  out.stable = std::min(out.stable, out.estimate);
+  return out;
 }
 
+double stable_time_step_limit(const Model& model, Data& d) { return time_step_limits(model, d).stable; }
+
 double choose_time_step(Model& model, Data& d, double factor, double requested) {
-  const double limit = stable_time_step_limit(model, d);
+  const TimeStepLimits limits = time_step_limits(model, d);
+  std::ostringstream msg;
   if (requested > 0.0) {
-    if (requested > limit) {
-      std::ostringstream msg;
-      msg << "time step " << requested << " s is above the stability limit " << limit
-          << " s (min sqrt(m/k) over the particles); use at most " << limit
-          << " or leave dt unset to get " << factor << " x limit";
+    if (requested > limits.stable) {
+      msg << "time step " << requested << " s is above the stability limit " << limits.stable
+          << " s (min of sqrt(m/k) and, for rotation, sqrt(I/(ks r^2)) over the particles); use at most "
+          << limits.stable << " s or leave dt unset";
       throw std::invalid_argument(msg.str());
     }
     model.dt = requested;
   } else {
     if (!(factor > 0.0 && factor <= 1.0))
       throw std::invalid_argument("time step factor must be in (0, 1], got " + std::to_string(factor));
-    model.dt = factor * limit;
+    model.dt = factor * limits.estimate;
+    if (model.dt > limits.stable) {
+      msg << "dt_factor " << factor << " gives " << model.dt << " s, above the stability limit " << limits.stable
+          << " s; use a factor of at most " << limits.stable / limits.estimate;
+      throw std::invalid_argument(msg.str());
+    }
   }
   return model.dt;
 }

@@ -1,16 +1,24 @@
 #pragma once
-// The time step from the stability limit (DESIGN.md section 2):
-// dt = f * min_p sqrt(m_p / k_p), k_p the particle's springs in total (contacts, walls,
-// bonds), counting at least six contacts so that a loose start does not give a huge step.
+// The time step (DESIGN.md section 2): dt = f * min_p sqrt(m_p / k_p), k_p the particle's
+// springs in total (contacts, walls, bonds), counting at least six contacts so that a loose
+// start does not give a huge step. A step is refused above the stability limit, which also
+// counts rotation: a sphere's rotational mode (I = 2/5 m r^2) is stiffer than its translation.
 #include "sim/world.hpp"
 
 namespace soilbin {
 
-// min_p sqrt(m_p / k_p): the step above which the integration is refused as unstable.
+struct TimeStepLimits {
+  double estimate;  // min_p sqrt(m_p / k_p): what dt_factor multiplies
+  double stable;    // the smaller of that and min_p sqrt(I_p / sum ks r^2): the refusal limit
+};
+
+TimeStepLimits time_step_limits(const Model& model, Data& data);
+
+// The refusal limit (TimeStepLimits::stable).
 double stable_time_step_limit(const Model& model, Data& data);
 
-// Sets model.dt: factor * limit when `requested` is 0, else `requested` after checking it
-// against the limit (throws std::invalid_argument naming both numbers).
+// Sets model.dt: factor * estimate when `requested` is 0, else `requested`; either must not
+// exceed the stability limit (throws std::invalid_argument naming the numbers).
 double choose_time_step(Model& model, Data& data, double factor, double requested);
 
 }  // namespace soilbin

@@ -131,3 +131,21 @@ TEST(ParallelBond, HoldsBelowStrength) {
   run_steps(p.model, p.data, 4000);  // 0.04 m of stretch < 0.05 m
   EXPECT_EQ(intact_bonds(p.data), 1u);
 }
+
+TEST(ParallelBond, GapToleranceBeyondTheSkinStillBonds) {
+  Model m = bare_model();
+  m.neighbor_skin = 0.002;
+  Data d;
+  d.particles.add(Vec3(0, 0, 0), kR, 2760, 1.1e4, 1.1e4, 0.5);
+  d.particles.add(Vec3(2 * kR + 0.005, 0, 0), kR, 2760, 1.1e4, 1.1e4, 0.5);  // 5 mm apart
+  d.particles.add(Vec3(0, 2 * kR + 0.008, 0), kR, 2760, 1.1e4, 1.1e4, 0.5);  // 8 mm apart
+  update_neighbors(m, d);
+  EXPECT_EQ(install_bonds(m, d, 0.006), 1u);
+  // The bond survives list rebuilds though it is farther apart than the list reaches.
+  m.dt = 1e-4;
+  run_steps(m, d, 10);
+  EXPECT_EQ(intact_bonds(d), 1u);
+  bool listed = false;
+  for (std::size_t k = 0; k < d.pairs.size(); ++k) listed = listed || d.pairs.bond[k] == 0;
+  EXPECT_TRUE(listed);
+}
