@@ -41,17 +41,27 @@ std::string csv_of(const std::vector<ForceRow>& rows) {
   return o.str();
 }
 
-// Stops the run with the step and the particle when the state is no longer finite.
-void check_finite(const Data& d, std::uint64_t step) {
+// Stops the run with the step and the particle when the state is no longer finite, or a
+// particle has gone through the bin's floor or walls (which only an unstable step does).
+void check_state(const Scene& scene, const Data& d, std::uint64_t step) {
   const Particles& p = d.particles;
-  for (std::size_t k = 0; k < p.size(); ++k)
-    if (!p.position[k].allFinite() || !p.velocity[k].allFinite()) {
-      std::ostringstream msg;
+  const double half = 0.5 * scene.bed.bin.width, length = scene.bed.bin.length;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const Vec3& x = p.position[k];
+    std::ostringstream msg;
+    if (!x.allFinite() || !p.velocity[k].allFinite()) {
       msg << "step " << step << ": particle " << p.id[k]
           << " has a non-finite position or velocity; the time step is probably too large for the stiffness "
              "(lower [solver] dt_factor) or a tool is too stiff for it";
       throw std::runtime_error(msg.str());
     }
+    const double r = p.radius[k];
+    if (x.z() < -r || x.x() < -r || x.x() > length + r || std::abs(x.y()) > half + r) {
+      msg << "step " << step << ": particle " << p.id[k] << " left the bin at (" << x.x() << ", " << x.y() << ", "
+          << x.z() << ") m through a wall or the floor; the step is probably unstable (lower [solver] dt_factor)";
+      throw std::runtime_error(msg.str());
+    }
+  }
 }
 
 struct Stats {
@@ -170,7 +180,7 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, bool
       std::snprintf(extra, sizeof extra, "tip %.3f m, draft %.0f N", tip, -ts.force.x());
       progress.update("pass", s, total_steps, extra, false, s == total_steps);
     }
-    if (s % 100 == 0) check_finite(d, d.step);
+    if (s % 100 == 0) check_state(scene, d, d.step);
     const double tip_now = tool.model.origin_at(d.time).x();
     if (tip_now >= next_vtk) {
       write_vtk(tip_now);

@@ -23,6 +23,7 @@ pkg_check_modules(CAIRO_TESTS REQUIRED IMPORTED_TARGET cairo)
 target_link_libraries(soilbin_tests PRIVATE soilbin_cli soilbin_sim soilbin_render PkgConfig::CAIRO_TESTS GTest::gtest_main)
 target_compile_definitions(soilbin_tests PRIVATE SOILBIN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                  SOILBIN_SCENES="${PROJECT_SOURCE_DIR}/scenes"
+                                                 SOILBIN_BAD_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/bad"
                                                  SOILBIN_EXE="$<TARGET_FILE:soilbin>")
 add_dependencies(soilbin_tests soilbin)
 include(GoogleTest)

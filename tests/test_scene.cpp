@@ -88,3 +88,36 @@ TEST(Study, PointWithoutMeasurementIsRefused) {
     EXPECT_TRUE(has(e.what(), "needs measured")) << e.what();
   }
 }
+
+// tests/bad/: one scene per mistake, its first line "# expect: <part of the message>". The
+// scene is loaded and, when it loads, its tool prepared and its time step checked, as a
+// command would before any work.
+#include <filesystem>
+
+#include "app/bed_cache.hpp"
+#include "app/scene_tool.hpp"
+
+TEST(Scene, EveryBadSceneGetsItsMessage) {
+  std::size_t checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(SOILBIN_BAD_SCENES)) {
+    const std::string path = entry.path().string();
+    std::ifstream in(path);
+    std::string first;
+    std::getline(in, first);
+    ASSERT_EQ(first.rfind("# expect: ", 0), 0u) << path << " has no expectation line";
+    const std::string expected = first.substr(10);
+    std::string message;
+    try {
+      const Scene s = load_scene(path);
+      check_requested_time_step(s);
+      if (s.tool.present) prepare_tool(s);
+    } catch (const std::exception& e) {
+      message = e.what();
+    }
+    EXPECT_NE(message.find(expected), std::string::npos) << path << ": got '" << message << "'";
+    EXPECT_NE(message.find(entry.path().filename().string()), std::string::npos)
+        << path << ": the message does not name the file: " << message;
+    ++checked;
+  }
+  EXPECT_GE(checked, 14u);
+}
