@@ -17,6 +17,7 @@ add_executable(soilbin_tests
   test_scene.cpp
   test_vtk.cpp
   test_resume.cpp
+  test_regression.cpp
 )
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO_TESTS REQUIRED IMPORTED_TARGET cairo)
@@ -24,6 +25,7 @@ target_link_libraries(soilbin_tests PRIVATE soilbin_cli soilbin_sim soilbin_rend
 target_compile_definitions(soilbin_tests PRIVATE SOILBIN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                  SOILBIN_SCENES="${PROJECT_SOURCE_DIR}/scenes"
                                                  SOILBIN_BAD_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/bad"
+                                                 SOILBIN_REFERENCES="${CMAKE_CURRENT_SOURCE_DIR}/reference"
                                                  SOILBIN_EXE="$<TARGET_FILE:soilbin>")
 add_dependencies(soilbin_tests soilbin)
 include(GoogleTest)

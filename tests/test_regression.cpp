@@ -1,0 +1,42 @@
+// Force regression: the draft of a short, fixed pass (the quick bed, T2) is pinned to a stored
+// reference. The engine is deterministic, so on this platform the numbers repeat exactly; the
+// tolerance (1 %) allows other compilers and CPUs. A deliberate change of the physics updates
+// the reference: SOILBIN_UPDATE_REFERENCES=1 ./build/tests/soilbin_tests --gtest_filter=Regression.*
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "app/pass.hpp"
+
+using namespace soilbin;
+namespace fs = std::filesystem;
+
+TEST(Regression, QuickT2DraftMatchesTheReference) {
+  Scene scene = load_scene(std::string(SOILBIN_TEST_DATA) + "/regression_T2.toml");
+  const fs::path root = fs::temp_directory_path() / "soilbin_regression";
+  scene.cache_dir = (root / "cache").string();
+  const PassResult r = run_pass(scene, (root / "pass").string(), true);
+  const std::string reference_file = std::string(SOILBIN_REFERENCES) + "/regression_T2.json";
+  if (std::getenv("SOILBIN_UPDATE_REFERENCES")) {
+    nlohmann::ordered_json j;
+    j["draft_mean"] = r.draft_mean;
+    j["vertical_mean"] = r.vertical_mean;
+    j["particles"] = r.particles;
+    j["steps"] = r.steps;
+    std::ofstream(reference_file) << j.dump(2) << "\n";
+    GTEST_SKIP() << "reference written to " << reference_file;
+  }
+  std::ifstream in(reference_file);
+  ASSERT_TRUE(in) << "no reference " << reference_file;
+  const nlohmann::json ref = nlohmann::json::parse(in);
+  EXPECT_EQ(r.particles, ref.at("particles").get<std::size_t>());
+  EXPECT_EQ(r.steps, ref.at("steps").get<std::uint64_t>());
+  const double draft = ref.at("draft_mean"), vertical = ref.at("vertical_mean");
+  EXPECT_GT(r.draft_mean, 100.0) << "the tool must meet the soil";
+  EXPECT_NEAR(r.draft_mean, draft, 0.01 * std::abs(draft));
+  EXPECT_NEAR(r.vertical_mean, vertical, 0.01 * std::abs(vertical) + 5.0);
+  fs::remove_all(root);
+}
