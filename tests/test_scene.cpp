@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <unistd.h>
 
 #include "app/scene.hpp"
 #include "app/study.hpp"
@@ -12,8 +13,10 @@ using namespace soilbin;
 
 namespace {
 
+// Each test runs in its own process (ctest -j): the process id keeps their files apart.
 std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = (std::filesystem::temp_directory_path() / ("soilbin_" + name)).string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("soilbin_" + std::to_string(::getpid()) + "_" + name)).string();
   std::ofstream(path) << text;
   return path;
 }
@@ -54,7 +57,7 @@ TEST(Scene, TheShippedScenesLoad) {
 TEST(Scene, UnknownKeyNamesFileLineAndKey) {
   const std::string e = scene_error("[bed]\nheight = 0.5\nheigth = 0.4\n");
   EXPECT_TRUE(has(e, "unknown key 'bed.heigth'")) << e;
-  EXPECT_TRUE(has(e, "soilbin_scene.toml")) << e;
+  EXPECT_TRUE(has(e, "_scene.toml")) << e;
   EXPECT_TRUE(has(e, " 3 |")) << "line number shown: " << e;
 }
 
