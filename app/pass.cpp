@@ -245,6 +245,10 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, bool
   j["vertical_mean"] = vertical.mean;
   j["lateral_mean"] = lateral.mean;
   j["bonds_broken"] = d.bonds.broken_total;
+  j["list_builds"] = d.list_builds;
+  double fastest = 0.0;
+  for (const Vec3& v : d.particles.velocity) fastest = std::max(fastest, v.norm());
+  j["fastest_particle_at_end"] = fastest;
   j["bed_cached"] = bed.cached;
   j["threads"] = omp_get_max_threads();
   j["wall_seconds"] = wall_seconds;

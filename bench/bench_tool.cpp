@@ -2,7 +2,7 @@
 // bed (particles inside or touching it are removed, as if it had cut its way there), then
 // moved at its speed while every stage is timed. Build the bed first with `soilbin bed`.
 //
-//   bench_tool SCENE.toml [--steps N] [--threads T]
+//   bench_tool SCENE.toml [--steps N] [--threads T] [--skin DIAMETERS]
 #include <omp.h>
 
 #include <cstdio>
@@ -26,10 +26,12 @@ int main(int argc, char** argv) {
   }
   long steps = 300;
   int threads = 1;
+  double skin = 0.0;  // Verlet skin for the pass, in diameters (0: the scene's)
   for (int a = 2; a + 1 < argc; a += 2) {
     const std::string key = argv[a];
     if (key == "--steps") steps = std::atol(argv[a + 1]);
     if (key == "--threads") threads = std::atoi(argv[a + 1]);
+    if (key == "--skin") skin = std::atof(argv[a + 1]);
   }
   try {
     omp_set_num_threads(threads);
@@ -59,6 +61,10 @@ int main(int argc, char** argv) {
     for (unsigned char x : doomed) removed += x;
     remove_particles(d, doomed);
     model.tools.push_back(tool.model);
+    if (skin > 0) {
+      model.neighbor_skin = skin * scene.bed.diameter;
+      d.lists_stale = true;
+    }
     choose_time_step(model, d, scene.bed.dt_factor, scene.dt_requested);
     // Clock starts at 0 with the tool at its carved place.
     d.time = 0.0;
@@ -72,8 +78,10 @@ int main(int argc, char** argv) {
     }
     const double seconds = omp_get_wtime() - t0;
     const double all = times.total();
-    std::printf("%s in the paper bed: %zu particles (%zu carved out), %d thread(s), %ld steps\n",
-                scene.tool.kind.c_str(), d.particles.size(), removed, threads, steps);
+    std::printf("%s in the paper bed: %zu particles (%zu carved out), %d thread(s), %ld steps, skin %.1f mm, "
+                "%llu list builds\n",
+                scene.tool.kind.c_str(), d.particles.size(), removed, threads, steps, 1000 * model.neighbor_skin,
+                static_cast<unsigned long long>(d.list_builds));
     std::printf("%.2f M particle-steps/s; %.0f tool contacts per step; tool force x %.1f N\n",
                 d.particles.size() * steps / seconds / 1e6, static_cast<double>(tool_contacts) / steps,
                 d.tools[0].force.x());
