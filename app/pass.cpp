@@ -18,6 +18,7 @@
 #include "app/bed_cache.hpp"
 #include "app/progress.hpp"
 #include "app/vtk.hpp"
+#include "render/slice.hpp"
 #include "sim/hash.hpp"
 #include "app/scene_tool.hpp"
 #include "render/plot.hpp"
@@ -119,6 +120,38 @@ PassProgress decode(const std::string& blob, const std::string& path) {
   return p;
 }
 
+// The velocity field on a side slice through the tool's mid-plane and on a front slice
+// behind its tip (DESIGN.md section 5; the disturbed-area outline comes with issue 4).
+void write_field_figures(const Scene& scene, const Data& d, const TriangleMesh& tool_now, double tip,
+                         const std::string& out) {
+  std::vector<double> speed(d.particles.size());
+  for (std::size_t k = 0; k < speed.size(); ++k) speed[k] = d.particles.velocity[k].norm();
+  SliceFigure fig;
+  fig.thickness = scene.run.slab;
+  fig.field_label = "particle speed (m/s)";
+  fig.value_max = scene.tool.speed;
+  const double L = scene.bed.bin.length, W = scene.bed.bin.width, H = scene.bed.height;
+  char name[160];
+  fig.view = "side";
+  fig.centre = scene.tool.lateral;
+  fig.lo = Vec3(0.0, -0.5 * W, 0.0);
+  fig.hi = Vec3(L, 0.5 * W, H + 0.05);
+  std::snprintf(name, sizeof name, "Velocity field, side slice y = %.3f m (%.0f mm thick), tip at %.3f m", fig.centre,
+                1000 * fig.thickness, tip);
+  fig.title = name;
+  std::snprintf(name, sizeof name, "velocity_side_tip%04ld.png", std::lround(1000 * tip));
+  draw_slice(fig, d.particles.position, d.particles.radius, speed, tool_now, (fs::path(out) / name).string());
+  fig.view = "front";
+  fig.centre = tip - scene.run.behind;
+  fig.height = 800;
+  std::snprintf(name, sizeof name, "Velocity field, front slice x = %.3f m (%.0f mm behind the tip)", fig.centre,
+                1000 * scene.run.behind);
+  fig.title = name;
+  std::snprintf(name, sizeof name, "velocity_front_tip%04ld.png", std::lround(1000 * tip));
+  // The tool is left out of the front slice: its shank would hide the slice.
+  draw_slice(fig, d.particles.position, d.particles.radius, speed, TriangleMesh{}, (fs::path(out) / name).string());
+}
+
 }  // namespace
 
 PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, bool resume) {
@@ -182,6 +215,12 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, bool
     }
     if (s % 100 == 0) check_state(scene, d, d.step);
     const double tip_now = tool.model.origin_at(d.time).x();
+    const double tip_before = tool.model.origin_at(d.time - model.dt).x();
+    if (scene.run.snapshot_at >= 0 && tip_before < scene.run.snapshot_at && tip_now >= scene.run.snapshot_at) {
+      TriangleMesh placed = tool.mesh;
+      placed.transform(Eigen::Matrix3d::Identity(), tool.model.origin_at(d.time));
+      write_field_figures(scene, d, placed, tip_now, out);
+    }
     if (tip_now >= next_vtk) {
       write_vtk(tip_now);
       next_vtk += scene.run.vtk_every;

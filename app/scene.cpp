@@ -293,6 +293,9 @@ Scene load_scene(const std::string& path) {
   s.run.record_every = static_cast<int>(run.integer("record_every", 10, 1, 1000000));
   s.run.end_at = run.number("end_at", s.bed.bin.length, 0.0, 1e3);
   s.run.vtk_every = run.number("vtk_every", 0.25, 0.0, 1e3);
+  s.run.snapshot_at = run.number("snapshot_at", 0.5 * s.bed.bin.length, -1e3, 1e3);
+  s.run.slab = run.number("slab", 0.04, 1e-4, 10.0);
+  s.run.behind = run.number("behind", 0.05, -10.0, 10.0);
   s.run.checkpoint_minutes = run.number("checkpoint_minutes", 10.0, 0.0, 1e6);
   s.run.checkpoint_every = static_cast<int>(run.integer("checkpoint_every", 0, 0, 1000000000));
   s.run.stable_from = run.number("stable_from", std::min(0.7, 0.7 / 1.5 * s.bed.bin.length), -1e3, 1e3);

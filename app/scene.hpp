@@ -36,6 +36,9 @@ struct RunSpec {
   double stable_to = 1.4;
   double end_at = 0.0;        // m: tip position where the pass ends (0: the bin's far end)
   double vtk_every = 0.25;    // m of travel between VTK frames (0: none)
+  double snapshot_at = 0.0;   // tip position (m) of the field figures (0: mid-bin; < 0: none)
+  double slab = 0.04;         // thickness of the figures' slices, m
+  double behind = 0.05;       // the front slice lies this far behind the tip, m
   double checkpoint_minutes = 10.0;  // wall-clock minutes between checkpoints (0: none)
   int checkpoint_every = 0;          // also every this many steps (0: none)
 };

@@ -1,6 +1,8 @@
-# Figures. The only place OSMesa and GL may be included (in .cpp files); plots use cairo.
+# Figures. The only place OSMesa and GL may be included (in .cpp files); cairo draws plots,
+# overlays and text.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-add_library(soilbin_render STATIC plot.cpp)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+add_library(soilbin_render STATIC plot.cpp colormap.cpp slice.cpp)
 target_include_directories(soilbin_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(soilbin_render PRIVATE PkgConfig::CAIRO)
+target_link_libraries(soilbin_render PUBLIC Eigen3::Eigen PRIVATE PkgConfig::CAIRO PkgConfig::OSMESA)
