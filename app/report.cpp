@@ -1,5 +1,6 @@
 // The study's report: tables in Markdown, figures in PNG, numbers as they came out.
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -100,9 +101,22 @@ void write_study_report(const Study& s, const std::string& root, const std::vect
     md << "| " << s.points[k].name << " | " << f("%.0f", points[k].vertical_mean) << " | "
        << f("%.0f", points[k].lateral_mean) << " | " << points[k].bonds_broken << " | " << points[k].particles << " | "
        << points[k].steps << " | " << f("%.0f", points[k].wall_seconds) << " |\n";
-  md << "\n![draft against travel](fig7_draft_vs_travel.png)\n\n![stable section](fig8_stable_section.png)\n\n"
-     << "Not yet in this report: the velocity and contact-force fields on slices and the disturbed areas "
-     << "(the OSMesa renderer, issue 4).\n";
+  md << "\n![draft against travel](fig7_draft_vs_travel.png)\n\n![stable section](fig8_stable_section.png)\n\n";
+  // Figure 9: each point's velocity field with the tip at mid-bin (written by its pass).
+  md << "## Velocity fields (Figure 9)\n\n";
+  for (const StudyPoint& p : s.points) {
+    const fs::path dir = fs::path(root) / "points" / p.name;
+    std::vector<std::string> images;
+    if (fs::exists(dir))
+      for (const auto& e : fs::directory_iterator(dir)) {
+        const std::string name = e.path().filename().string();
+        if (name.rfind("velocity_", 0) == 0 && e.path().extension() == ".png") images.push_back(name);
+      }
+    std::sort(images.begin(), images.end(), std::greater<>());  // side before front
+    for (const std::string& name : images) md << "![" << p.name << " " << name << "](points/" << p.name << "/" << name << ")\n";
+    md << "\n";
+  }
+  md << "Not yet in this report: the contact-force fields and the disturbed areas (issue 4).\n";
   write_file_atomically((fs::path(root) / "report.md").string(), md.str());
 }
 

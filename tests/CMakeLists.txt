@@ -14,6 +14,7 @@ add_executable(soilbin_tests
   test_stl.cpp
   test_subsoiler.cpp
   test_plot.cpp
+  test_slice.cpp
   test_scene.cpp
   test_vtk.cpp
   test_resume.cpp
