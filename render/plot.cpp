@@ -7,7 +7,13 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "render/annotate.hpp"
+
 namespace soilbin {
+
+using annotate::nice_step;
+using annotate::text;
+using annotate::tick_label;
 
 namespace {
 
@@ -18,29 +24,6 @@ struct Rgb {
 // Distinct colours for series (our own choice, readable on white and in grey print).
 const Rgb kPalette[] = {{0.00, 0.35, 0.70}, {0.85, 0.37, 0.01}, {0.10, 0.60, 0.30},
                         {0.60, 0.20, 0.60}, {0.55, 0.55, 0.10}, {0.20, 0.20, 0.20}};
-
-// A tick step of 1, 2 or 5 times a power of ten giving about `target` ticks.
-double nice_step(double span, int target) {
-  const double raw = span / std::max(1, target);
-  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0, 10.0})
-    if (m * mag >= raw) return m * mag;
-  return 10.0 * mag;
-}
-
-std::string number(double v, double step) {
-  char b[32];
-  const int decimals = step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
-  std::snprintf(b, sizeof b, "%.*f", decimals, std::abs(v) < 1e-12 * step ? 0.0 : v);
-  return b;
-}
-
-void text(cairo_t* c, double x, double y, const std::string& s, double align_x, double align_y) {
-  cairo_text_extents_t e;
-  cairo_text_extents(c, s.c_str(), &e);
-  cairo_move_to(c, x - align_x * e.width - e.x_bearing, y - align_y * e.height - e.y_bearing);
-  cairo_show_text(c, s.c_str());
-}
 
 }  // namespace
 
@@ -85,13 +68,13 @@ void draw_plot(const Plot& p, const std::string& png_path) {
     cairo_set_source_rgb(c, 0.88, 0.88, 0.88);
     cairo_move_to(c, X(x), top); cairo_line_to(c, X(x), bottom); cairo_stroke(c);
     cairo_set_source_rgb(c, 0, 0, 0);
-    text(c, X(x), bottom + 8, number(x, xs), 0.5, 0.0);
+    text(c, X(x), bottom + 8, tick_label(x, xs), 0.5, 0.0);
   }
   for (double y = y0; y <= y1 + 1e-9 * ys; y += ys) {
     cairo_set_source_rgb(c, 0.88, 0.88, 0.88);
     cairo_move_to(c, left, Y(y)); cairo_line_to(c, right, Y(y)); cairo_stroke(c);
     cairo_set_source_rgb(c, 0, 0, 0);
-    text(c, left - 8, Y(y), number(y, ys), 1.0, 0.5);
+    text(c, left - 8, Y(y), tick_label(y, ys), 1.0, 0.5);
   }
   cairo_set_source_rgb(c, 0, 0, 0);
   cairo_rectangle(c, left, top, right - left, bottom - top);

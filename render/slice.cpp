@@ -16,7 +16,13 @@
 
 #include "render/colormap.hpp"
 
+#include "render/annotate.hpp"
+
 namespace soilbin {
+
+using annotate::nice_step;
+using annotate::text;
+using annotate::tick_label;
 
 namespace {
 
@@ -108,28 +114,6 @@ GLuint program(const char* vertex, const char* fragment) {
   glGetProgramiv(p, GL_LINK_STATUS, &ok);
   if (!ok) throw std::runtime_error("render: shader program does not link");
   return p;
-}
-
-double nice_step(double span, int target) {
-  const double raw = span / std::max(1, target);
-  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0, 10.0})
-    if (m * mag >= raw) return m * mag;
-  return 10.0 * mag;
-}
-
-void text(cairo_t* c, double x, double y, const std::string& s, double ax, double ay) {
-  cairo_text_extents_t e;
-  cairo_text_extents(c, s.c_str(), &e);
-  cairo_move_to(c, x - ax * e.width - e.x_bearing, y - ay * e.height - e.y_bearing);
-  cairo_show_text(c, s.c_str());
-}
-
-std::string label(double v, double step) {
-  char b[32];
-  const int decimals = step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
-  std::snprintf(b, sizeof b, "%.*f", decimals, std::abs(v) < 1e-12 ? 0.0 : v);
-  return b;
 }
 
 }  // namespace
@@ -269,12 +253,12 @@ void draw_slice(const SliceFigure& f, const std::vector<Vec3>& positions, const 
   for (double u = std::ceil(u0 / us) * us; u <= u1; u += us) {
     const double x = left + (u - u0) * scale;
     cairo_move_to(c, x, top + ph); cairo_line_to(c, x, top + ph + 6); cairo_stroke(c);
-    text(c, x, top + ph + 10, label(u, us), 0.5, 0.0);
+    text(c, x, top + ph + 10, tick_label(u, us), 0.5, 0.0);
   }
   for (double v = std::ceil(v0 / vs) * vs; v <= v1; v += vs) {
     const double y = top + ph - (v - v0) * scale;
     cairo_move_to(c, left - 6, y); cairo_line_to(c, left, y); cairo_stroke(c);
-    text(c, left - 10, y, label(v, vs), 1.0, 0.5);
+    text(c, left - 10, y, tick_label(v, vs), 1.0, 0.5);
   }
   cairo_set_font_size(c, 16);
   text(c, left + 0.5 * pw, f.height - 24.0, side ? "x, travel (m)" : "y, lateral (m)", 0.5, 0.5);
@@ -301,7 +285,7 @@ void draw_slice(const SliceFigure& f, const std::vector<Vec3>& positions, const 
   for (double t = std::ceil(f.value_min / ts) * ts; t <= f.value_max + 1e-9 * ts; t += ts) {
     const double y = by + bh - (t - f.value_min) / span * bh;
     cairo_move_to(c, bx + bw, y); cairo_line_to(c, bx + bw + 5, y); cairo_stroke(c);
-    text(c, bx + bw + 9, y, label(t, ts), 0.0, 0.5);
+    text(c, bx + bw + 9, y, tick_label(t, ts), 0.0, 0.5);
   }
   cairo_save(c);
   cairo_translate(c, bx - 14, by + 0.5 * bh);

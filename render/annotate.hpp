@@ -1,0 +1,38 @@
+#pragma once
+// Small cairo helpers shared by the plots and the slice overlays: tick steps, tick labels,
+// aligned text.
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace soilbin::annotate {
+
+// A tick step of 1, 2 or 5 times a power of ten giving about `target` ticks over `span`.
+inline double nice_step(double span, int target) {
+  const double raw = span / std::max(1, target);
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * mag >= raw) return m * mag;
+  return 10.0 * mag;
+}
+
+// v printed with as many decimals as the step needs.
+inline std::string tick_label(double v, double step) {
+  char b[32];
+  const int decimals = step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
+  std::snprintf(b, sizeof b, "%.*f", decimals, std::abs(v) < 1e-12 * step ? 0.0 : v);
+  return b;
+}
+
+// Text placed so that (x, y) is at fraction (align_x, align_y) of its box.
+inline void text(cairo_t* c, double x, double y, const std::string& s, double align_x, double align_y) {
+  cairo_text_extents_t e;
+  cairo_text_extents(c, s.c_str(), &e);
+  cairo_move_to(c, x - align_x * e.width - e.x_bearing, y - align_y * e.height - e.y_bearing);
+  cairo_show_text(c, s.c_str());
+}
+
+}  // namespace soilbin::annotate
