@@ -18,6 +18,7 @@
 #include "app/bed_cache.hpp"
 #include "app/progress.hpp"
 #include "app/vtk.hpp"
+#include "geometry/disturbed_area.hpp"
 #include "render/slice.hpp"
 #include "sim/hash.hpp"
 #include "app/scene_tool.hpp"
@@ -95,7 +96,7 @@ namespace {
 // What a checkpoint keeps of the pass beyond the engine's state.
 struct PassProgress {
   std::uint64_t step = 0;
-  double dt = 0.0, next_vtk = 0.0;
+  double dt = 0.0, next_vtk = 0.0, disturbed_area = -1.0;
   std::vector<ForceRow> rows;
 };
 
@@ -103,27 +104,31 @@ std::string encode(const PassProgress& p) {
   std::string out(reinterpret_cast<const char*>(&p.step), sizeof p.step);
   out.append(reinterpret_cast<const char*>(&p.dt), sizeof p.dt);
   out.append(reinterpret_cast<const char*>(&p.next_vtk), sizeof p.next_vtk);
+  out.append(reinterpret_cast<const char*>(&p.disturbed_area), sizeof p.disturbed_area);
   out.append(reinterpret_cast<const char*>(p.rows.data()), p.rows.size() * sizeof(ForceRow));
   return out;
 }
 
 PassProgress decode(const std::string& blob, const std::string& path) {
   PassProgress p;
-  const std::size_t head = sizeof p.step + 2 * sizeof(double);
+  const std::size_t head = sizeof p.step + 3 * sizeof(double);
   if (blob.size() < head || (blob.size() - head) % sizeof(ForceRow) != 0)
     throw std::runtime_error("checkpoint " + path + ": not a checkpoint of a pass");
   std::memcpy(&p.step, blob.data(), sizeof p.step);
   std::memcpy(&p.dt, blob.data() + sizeof p.step, sizeof p.dt);
   std::memcpy(&p.next_vtk, blob.data() + sizeof p.step + sizeof p.dt, sizeof p.next_vtk);
+  std::memcpy(&p.disturbed_area, blob.data() + sizeof p.step + 2 * sizeof(double), sizeof p.disturbed_area);
   p.rows.resize((blob.size() - head) / sizeof(ForceRow));
   if (!p.rows.empty()) std::memcpy(static_cast<void*>(p.rows.data()), blob.data() + head, blob.size() - head);
   return p;
 }
 
 // The velocity field on a side slice through the tool's mid-plane and on a front slice
-// behind its tip (DESIGN.md section 5; the disturbed-area outline comes with issue 4).
-void write_field_figures(const Scene& scene, const Data& d, const TriangleMesh& tool_now, double tip,
-                         const std::string& out) {
+// behind its tip, with the disturbed region of the front slice (DESIGN.md section 5):
+// particles faster than 5 % of the tool's speed, the alpha shape of their centres (alpha
+// radius 1.5 diameters) widened by their radius. Returns its area in m^2.
+double write_field_figures(const Scene& scene, const Data& d, const TriangleMesh& tool_now, double tip,
+                           const std::string& out) {
   std::vector<double> speed(d.particles.size());
   for (std::size_t k = 0; k < speed.size(); ++k) speed[k] = d.particles.velocity[k].norm();
   SliceFigure fig;
@@ -144,12 +149,28 @@ void write_field_figures(const Scene& scene, const Data& d, const TriangleMesh& 
   fig.view = "front";
   fig.centre = tip - scene.run.behind;
   fig.height = 800;
+  std::vector<Vec2> disturbed;
+  double radius = 0.0;
+  for (std::size_t k = 0; k < speed.size(); ++k) {
+    const Vec3& x = d.particles.position[k];
+    if (std::abs(x.x() - fig.centre) > 0.5 * fig.thickness || speed[k] <= 0.05 * scene.tool.speed) continue;
+    disturbed.emplace_back(x.y(), x.z());
+    radius = std::max(radius, d.particles.radius[k]);
+  }
+  const DisturbedRegion region = disturbed_region(disturbed, radius > 0 ? radius : 0.5 * scene.bed.diameter,
+                                                  1.5 * scene.bed.diameter);
+  for (const auto& seg : region.outline)
+    fig.outline.push_back({Vec3(fig.centre, seg[0].x(), seg[0].y()), Vec3(fig.centre, seg[1].x(), seg[1].y())});
+  std::snprintf(name, sizeof name, "disturbed area %.1f cm2 (%zu particles faster than %.2f m/s)", 1e4 * region.area,
+                disturbed.size(), 0.05 * scene.tool.speed);
+  fig.note = name;
   std::snprintf(name, sizeof name, "Velocity field, front slice x = %.3f m (%.0f mm behind the tip)", fig.centre,
                 1000 * scene.run.behind);
   fig.title = name;
   std::snprintf(name, sizeof name, "velocity_front_tip%04ld.png", std::lround(1000 * tip));
   // The tool is left out of the front slice: its shank would hide the slice.
   draw_slice(fig, d.particles.position, d.particles.radius, speed, TriangleMesh{}, (fs::path(out) / name).string());
+  return region.area;
 }
 
 }  // namespace
@@ -189,6 +210,7 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, bool
   const double end_at = scene.run.end_at;
   const auto total_steps = static_cast<std::uint64_t>(std::ceil((end_at - tip0) / speed / model.dt));
   std::vector<ForceRow> rows = resumed.rows;
+  double disturbed_area = resumed.disturbed_area;
   Progress progress(quiet);
   // VTK frames every vtk_every metres of travel, named by the tip's position in mm.
   double next_vtk = resume ? resumed.next_vtk : scene.run.vtk_every > 0 ? tip0 : 1e300;
@@ -219,7 +241,7 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, bool
     if (scene.run.snapshot_at >= 0 && tip_before < scene.run.snapshot_at && tip_now >= scene.run.snapshot_at) {
       TriangleMesh placed = tool.mesh;
       placed.transform(Eigen::Matrix3d::Identity(), tool.model.origin_at(d.time));
-      write_field_figures(scene, d, placed, tip_now, out);
+      disturbed_area = write_field_figures(scene, d, placed, tip_now, out);
     }
     if (tip_now >= next_vtk) {
       write_vtk(tip_now);
@@ -235,7 +257,7 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, bool
     const bool by_clock = scene.run.checkpoint_minutes > 0 &&
                           now - last_checkpoint > std::chrono::duration<double>(60.0 * scene.run.checkpoint_minutes);
     if ((by_steps || by_clock) && s < total_steps) {
-      save_checkpoint(checkpoint_path, d, run_key, encode({s, model.dt, next_vtk, rows}));
+      save_checkpoint(checkpoint_path, d, run_key, encode({s, model.dt, next_vtk, disturbed_area, rows}));
       last_checkpoint = now;
     }
   }
@@ -283,6 +305,7 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, bool
   j["draft_std"] = draft.stdev;
   j["vertical_mean"] = vertical.mean;
   j["lateral_mean"] = lateral.mean;
+  if (disturbed_area >= 0) j["disturbed_area_front_cm2"] = 1e4 * disturbed_area;
   j["bonds_broken"] = d.bonds.broken_total;
   j["list_builds"] = d.list_builds;
   double fastest = 0.0;
@@ -305,6 +328,7 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, bool
   result.wall_seconds = wall_seconds;
   result.steps = total_steps;
   result.bed_cached = bed.cached;
+  result.disturbed_area_cm2 = disturbed_area >= 0 ? 1e4 * disturbed_area : -1.0;
   return result;
 }
 
@@ -326,6 +350,7 @@ PassResult read_pass(const std::string& out) {
     r.dt = j.at("dt");
     r.steps = j.at("steps");
     r.wall_seconds = j.at("wall_seconds");
+    r.disturbed_area_cm2 = j.value("disturbed_area_front_cm2", -1.0);
   } catch (const std::exception& e) {
     throw std::runtime_error(summary_path + ": damaged (" + e.what() + ")");
   }

@@ -17,6 +17,7 @@ struct PassResult {
   double draft_mean = 0, draft_std = 0, vertical_mean = 0, lateral_mean = 0;
   std::size_t stable_samples = 0, particles = 0, bonds_broken = 0;
   double dt = 0, wall_seconds = 0;
+  double disturbed_area_cm2 = -1;  // front slice at the snapshot (-1: none)
   std::uint64_t steps = 0;
   bool bed_cached = false;
 };

@@ -95,10 +95,12 @@ void write_study_report(const Study& s, const std::string& root, const std::vect
   if (std::all_of(s.points.begin(), s.points.end(), [](const StudyPoint& p) { return p.paper > 0; }))
     md << "; paper " << ranking([&](std::size_t k) { return s.points[k].paper; });
   md << ".\n\n";
-  md << "| point | vertical force (N) | lateral force (N) | bonds broken | particles | steps | wall (s) |\n"
-     << "|---|---|---|---|---|---|---|\n";
+  md << "| point | disturbed area, front slice (cm2) | vertical force (N) | lateral force (N) | bonds broken | particles | steps | wall (s) |\n"
+     << "|---|---|---|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < s.points.size(); ++k)
-    md << "| " << s.points[k].name << " | " << f("%.0f", points[k].vertical_mean) << " | "
+    md << "| " << s.points[k].name << " | "
+       << (points[k].disturbed_area_cm2 >= 0 ? f("%.0f", points[k].disturbed_area_cm2) : "-") << " | "
+       << f("%.0f", points[k].vertical_mean) << " | "
        << f("%.0f", points[k].lateral_mean) << " | " << points[k].bonds_broken << " | " << points[k].particles << " | "
        << points[k].steps << " | " << f("%.0f", points[k].wall_seconds) << " |\n";
   md << "\n![draft against travel](fig7_draft_vs_travel.png)\n\n![stable section](fig8_stable_section.png)\n\n";
@@ -116,7 +118,8 @@ void write_study_report(const Study& s, const std::string& root, const std::vect
     for (const std::string& name : images) md << "![" << p.name << " " << name << "](points/" << p.name << "/" << name << ")\n";
     md << "\n";
   }
-  md << "Not yet in this report: the contact-force fields and the disturbed areas (issue 4).\n";
+  md << "The disturbed region (red outline on the front slices): particles faster than 5 % of the tool's speed, "
+     << "alpha shape of their centres widened by their radius. Not yet in this report: the contact-force fields.\n";
   write_file_atomically((fs::path(root) / "report.md").string(), md.str());
 }
 

@@ -269,6 +269,31 @@ void draw_slice(const SliceFigure& f, const std::vector<Vec3>& positions, const 
   cairo_restore(c);
   cairo_set_font_size(c, 20);
   text(c, 0.5 * f.width, 24, f.title, 0.5, 0.0);
+  // Overlay: the outline (e.g. of the disturbed region) and its note.
+  if (!f.outline.empty()) {
+    cairo_save(c);
+    cairo_rectangle(c, left, top, pw, ph);
+    cairo_clip(c);
+    cairo_set_source_rgb(c, 0.85, 0.05, 0.05);
+    cairo_set_line_width(c, 2.5);
+    for (const auto& seg : f.outline) {
+      const Vec3 a = to_view * seg[0], b = to_view * seg[1];
+      cairo_move_to(c, left + (a.x() - u0) * scale, top + ph - (a.y() - v0) * scale);
+      cairo_line_to(c, left + (b.x() - u0) * scale, top + ph - (b.y() - v0) * scale);
+    }
+    cairo_stroke(c);
+    cairo_restore(c);
+  }
+  if (!f.note.empty()) {
+    cairo_set_font_size(c, 17);
+    cairo_text_extents_t e;
+    cairo_text_extents(c, f.note.c_str(), &e);
+    cairo_set_source_rgba(c, 1, 1, 1, 0.85);
+    cairo_rectangle(c, left + 8, top + 8, e.width + 16, e.height + 14);
+    cairo_fill(c);
+    cairo_set_source_rgb(c, 0.75, 0.05, 0.05);
+    text(c, left + 16, top + 15, f.note, 0.0, 0.0);
+  }
   // Colour bar with ticks and its label.
   const double bx = f.width - right + 40, bw = 28, by = top + 20, bh = ph - 40;
   for (int k = 0; k < static_cast<int>(bh); ++k) {

@@ -1,6 +1,7 @@
 #pragma once
 // Headless figures of the particles on a slice (OSMesa inside render/*.cpp only): real
 // shaded spheres coloured by a field, the tool drawn shaded, a labelled colour bar and title.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,8 @@ struct SliceFigure {
   std::string title, field_label; // e.g. "speed (m/s)"
   double value_min = 0.0, value_max = 1.0;
   int width = 1600, height = 900;
+  std::vector<std::array<Vec3, 2>> outline;  // segments drawn over the image (bed coordinates)
+  std::string note;                          // printed in the frame's corner (e.g. an area)
 };
 
 // positions, radii and values of the particles (all of them; the slab is selected here);

@@ -15,6 +15,7 @@ add_executable(soilbin_tests
   test_subsoiler.cpp
   test_plot.cpp
   test_slice.cpp
+  test_disturbed.cpp
   test_scene.cpp
   test_vtk.cpp
   test_resume.cpp
