@@ -39,13 +39,17 @@ struct Found {
 void compute_tool_forces(const Model& model, Data& d) {
   const Particles& p = d.particles;
   d.tools.resize(model.tools.size());
+  if (model.tools.empty()) return;
+  // The largest radius inflates the tools' boxes: once per step, not once per tool.
+  const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(p.size());
+  double rmax = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : rmax) if (count > parallel_threshold())
+  for (std::ptrdiff_t k = 0; k < count; ++k) rmax = std::max(rmax, p.radius[k]);
   for (std::size_t t = 0; t < model.tools.size(); ++t) {
     const ToolModel& tool = model.tools[t];
     const ToolGeometry& geo = *tool.geometry;
     ToolState& old = d.tools[t];
     const Vec3 origin = tool.origin_at(d.time);
-    double rmax = 0.0;
-    for (double r : p.radius) rmax = std::max(rmax, r);
     const Vec3 lo = geo.lo + origin - Vec3::Constant(rmax), hi = geo.hi + origin + Vec3::Constant(rmax);
 
     const int threads = omp_get_max_threads();
