@@ -19,7 +19,10 @@ int run_run_command(const RunOptions& o) {
   const std::string out = o.out.empty() ? (fs::path("output") / fs::path(o.scene).parent_path().filename()).string() +
                                               "-" + fs::path(o.scene).stem().string()
                                         : o.out;
-  const PassResult r = run_pass(scene, out, o.quiet, o.resume);
+  const PassResult r = run_pass(scene, out, o.quiet,
+                                  o.resume      ? FolderPolicy::resume
+                                  : o.overwrite ? FolderPolicy::overwrite
+                                                : FolderPolicy::refuse);
   if (o.json) {
     std::ifstream in((fs::path(out) / "summary.json").string());
     std::printf("%s", std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()).c_str());

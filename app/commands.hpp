@@ -30,7 +30,8 @@ struct RunOptions {
   int threads = 0;
   bool json = false;
   bool quiet = false;
-  bool resume = false;  // continue from the output folder's checkpoint
+  bool resume = false;     // continue from the output folder's checkpoint
+  bool overwrite = false;  // replace an earlier run's folder
 };
 
 int run_run_command(const RunOptions& options);

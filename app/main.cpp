@@ -34,7 +34,10 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--threads", run.threads, "OpenMP threads (results do not depend on it)")->check(CLI::Range(1, 1024));
   run_cmd->add_flag("--json", run.json, "print the summary as JSON on stdout");
   run_cmd->add_flag("--quiet", run.quiet, "no progress output");
-  run_cmd->add_flag("--resume", run.resume, "continue a killed run from its folder's checkpoint (pass.sbck)");
+  CLI::Option* resume_flag =
+      run_cmd->add_flag("--resume", run.resume, "continue a killed run from its folder's checkpoint (pass.sbck)");
+  run_cmd->add_flag("--overwrite", run.overwrite, "replace the results of an earlier run in the output folder")
+      ->excludes(resume_flag);
 
   soilbin::StudyOptions study;
   CLI::App* cal_cmd = app.add_subcommand("calibrate", "sweep the study's parameter on its calibration tool");
@@ -47,6 +50,7 @@ int main(int argc, char** argv) {
         ->check(CLI::NonNegativeNumber);
     c->add_flag("--collect", study.collect, "read finished cases and write the tables and figures");
     c->add_flag("--quiet", study.quiet, "no progress output");
+    c->add_flag("--overwrite", study.overwrite, "replace the results of an earlier study in the output folder");
   }
 
   CLI11_PARSE(app, argc, argv);

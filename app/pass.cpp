@@ -175,13 +175,14 @@ double write_field_figures(const Scene& scene, const Data& d, const TriangleMesh
 
 }  // namespace
 
-PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, bool resume) {
+PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, FolderPolicy policy) {
+  const bool resume = policy == FolderPolicy::resume;
   const auto t0 = std::chrono::steady_clock::now();
   check_requested_time_step(scene);
   const PreparedTool tool = prepare_tool(scene);
 
   Model model = scene.model;
-  fs::create_directories(out);
+  claim_output_folder(out, policy);
   const std::string csv_path = (fs::path(out) / "force.csv").string();
   const std::string checkpoint_path = (fs::path(out) / "pass.sbck").string();
   const std::uint64_t run_key = fnv1a(scene.text) ^ 0x9e3779b97f4a7c15ULL;

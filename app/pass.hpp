@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "app/output_folder.hpp"
 #include "app/scene.hpp"
 
 namespace soilbin {
@@ -22,10 +23,12 @@ struct PassResult {
   bool bed_cached = false;
 };
 
-// Runs the pass and writes force.csv, summary.json and force.png into `out_dir`. While it
-// runs it keeps a checkpoint there (pass.sbck, removed at the end); with `resume` it
-// continues from that checkpoint, giving the same bytes as an uninterrupted run.
-PassResult run_pass(const Scene& scene, const std::string& out_dir, bool quiet, bool resume = false);
+// Runs the pass and writes force.csv, summary.json and force.png into `out_dir`, claimed
+// under `policy` (an earlier run's folder is refused unless told otherwise). While it runs it
+// keeps a checkpoint there (pass.sbck, removed at the end); FolderPolicy::resume continues
+// from that checkpoint, giving the same bytes as an uninterrupted run.
+PassResult run_pass(const Scene& scene, const std::string& out_dir, bool quiet,
+                    FolderPolicy policy = FolderPolicy::refuse);
 
 // Reads a finished pass back from `out_dir` (summary.json and force.csv); throws naming the
 // file if it is missing or damaged.

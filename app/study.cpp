@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "app/output_folder.hpp"
 #include "render/plot.hpp"
 #include "sim/checkpoint.hpp"
 
@@ -37,10 +38,21 @@ std::string fmt(const char* f, double v) {
   return b;
 }
 
+// The study's folder: claimed whole for a whole study (an earlier one is refused unless
+// --overwrite); shared by the cases of an array job, each of which claims its own folder.
+void claim_study_folder(const std::string& root, const StudyOptions& o) {
+  if (o.collect) return;
+  if (o.case_index >= 0)
+    claim_output_folder(root, FolderPolicy::resume);
+  else
+    claim_output_folder(root, o.overwrite ? FolderPolicy::overwrite : FolderPolicy::refuse);
+}
+
 PassResult run_or_read(const Scene& scene, const std::string& dir, const StudyOptions& o, const std::string& label) {
   if (o.collect) return read_pass(dir);
   if (!o.quiet) std::fprintf(stderr, "== %s\n", label.c_str());
-  return run_pass(scene, dir, o.quiet);
+  const bool replace_case = o.case_index >= 0 && o.overwrite;
+  return run_pass(scene, dir, o.quiet, replace_case ? FolderPolicy::overwrite : FolderPolicy::refuse);
 }
 
 }  // namespace
@@ -101,6 +113,7 @@ int run_calibrate_command(const StudyOptions& o) {
   if (o.case_index >= static_cast<int>(s.values.size()))
     throw std::invalid_argument("--case " + std::to_string(o.case_index) + ": the calibration has " +
                                 std::to_string(s.values.size()) + " cases (0.." + std::to_string(s.values.size() - 1) + ")");
+  claim_study_folder(out_dir(s, o), o);
   const auto rows = calibrate(s, o);
   if (rows.empty()) return 0;
   std::printf("%-10s %12s %10s %12s\n", s.parameter.c_str(), "draft (N)", "RE (%)", "paper (N)");
@@ -121,6 +134,7 @@ int run_study_command(const StudyOptions& o) {
     throw std::invalid_argument("--case " + std::to_string(o.case_index) + ": the study has " + std::to_string(n_cases) +
                                 " cases (calibration 0.." + std::to_string(n_cal - 1) + ", points " +
                                 std::to_string(n_cal) + ".." + std::to_string(n_cases - 1) + ")");
+  claim_study_folder(root, o);
   if (o.case_index >= 0 && o.case_index < n_cal) {
     calibrate(s, o);
     return 0;

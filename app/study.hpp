@@ -16,6 +16,7 @@ struct StudyOptions {
   int case_index = -1;    // run this case alone (a cluster array task); -1: all
   bool collect = false;   // do not run: read finished cases and write the tables
   bool quiet = false;
+  bool overwrite = false; // replace an earlier study's folder (or the case's, with --case)
 };
 
 struct CalibrationRow {

@@ -20,6 +20,7 @@ add_executable(soilbin_tests
   test_vtk.cpp
   test_resume.cpp
   test_regression.cpp
+  test_output_folder.cpp
 )
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO_TESTS REQUIRED IMPORTED_TARGET cairo)

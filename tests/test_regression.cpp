@@ -18,7 +18,7 @@ TEST(Regression, QuickT2DraftMatchesTheReference) {
   Scene scene = load_scene(std::string(SOILBIN_TEST_DATA) + "/regression_T2.toml");
   const fs::path root = fs::temp_directory_path() / "soilbin_regression";
   scene.cache_dir = (root / "cache").string();
-  const PassResult r = run_pass(scene, (root / "pass").string(), true);
+  const PassResult r = run_pass(scene, (root / "pass").string(), true, FolderPolicy::overwrite);
   const std::string reference_file = std::string(SOILBIN_REFERENCES) + "/regression_T2.json";
   if (std::getenv("SOILBIN_UPDATE_REFERENCES")) {
     nlohmann::ordered_json j;

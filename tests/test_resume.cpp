@@ -94,5 +94,10 @@ TEST(Resume, KilledRunResumesToTheSameBytes) {
   EXPECT_FALSE(fs::exists(cut / "pass.sbck")) << "a finished run removes its checkpoint";
   // Nothing left to resume now.
   EXPECT_NE(wait_for(spawn({exe, "run", scene.string(), "--quiet", "--resume", "--out", cut.string()})), 0);
+  // A second run into a finished run's folder is refused, and leaves it as it was.
+  const std::string cut_summary = slurp(cut / "summary.json");
+  EXPECT_NE(wait_for(spawn({exe, "run", scene.string(), "--quiet", "--out", cut.string()})), 0);
+  EXPECT_EQ(slurp(cut / "force.csv"), whole_csv);
+  EXPECT_EQ(slurp(cut / "summary.json"), cut_summary);
   fs::remove_all(root);
 }

@@ -1,0 +1,57 @@
+#include "app/output_folder.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace soilbin {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kMarker = ".soilbin-output";
+
+void mark(const fs::path& dir) {
+  if (fs::exists(dir / kMarker)) return;
+  std::ofstream(dir / kMarker) << "This folder was written by soilbin; `--overwrite` may empty it.\n";
+}
+
+}  // namespace
+
+void claim_output_folder(const std::string& dir_name, FolderPolicy policy) {
+  const fs::path dir(dir_name);
+  if (fs::exists(dir) && !fs::is_directory(dir))
+    throw std::runtime_error(dir_name + ": exists and is not a folder; choose another --out");
+  std::size_t entries = 0;
+  std::string example;
+  if (fs::exists(dir))
+    for (const auto& e : fs::directory_iterator(dir)) {
+      if (e.path().filename() == kMarker) continue;
+      if (example.empty()) example = e.path().filename().string();
+      ++entries;
+    }
+  if (entries > 0) {
+    const bool ours = fs::exists(dir / kMarker);
+    switch (policy) {
+      case FolderPolicy::resume:
+        break;
+      case FolderPolicy::overwrite:
+        if (!ours)
+          throw std::runtime_error(dir_name + ": holds " + std::to_string(entries) + " entries (e.g. '" + example +
+                                   "') that soilbin did not write; it will not empty it even with --overwrite: "
+                                   "choose another --out");
+        for (const auto& e : fs::directory_iterator(dir)) fs::remove_all(e.path());
+        break;
+      case FolderPolicy::refuse:
+        throw std::runtime_error(dir_name + ": holds an earlier run's results (" + std::to_string(entries) +
+                                 " entries, e.g. '" + example +
+                                 "'); nothing was changed. Pass --overwrite to replace them, --resume to continue a "
+                                 "killed run, or --out to write elsewhere");
+    }
+  }
+  fs::create_directories(dir);
+  mark(dir);
+}
+
+}  // namespace soilbin
