@@ -13,6 +13,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SOILBIN_NATIVE "Tune for this CPU (-march=native)" OFF)
 option(SOILBIN_TESTS "Build the test suite" ON)
 option(SOILBIN_BENCH "Build the benchmarks" ON)
+# e.g. -DSOILBIN_SANITIZE=address,undefined: the test suite under ASan and UBSan (CI runs it).
+set(SOILBIN_SANITIZE "" CACHE STRING "Sanitizers to build with (-fsanitize=...), empty for none")
+option(SOILBIN_FUZZ "Build the libFuzzer targets under fuzz/ (needs clang)" OFF)
 
 find_package(OpenMP REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -27,6 +30,15 @@ endif()
 # Bitwise reproducibility: no contraction of a*b+c into FMA behind our back,
 # so that every build on this machine gives the same bytes.
 add_compile_options(-ffp-contract=off)
+if(SOILBIN_FUZZ)
+  # Coverage for libFuzzer in every library; the fuzz targets link its driver.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(SOILBIN_SANITIZE)
+  # Any finding stops the program (and fails the test), rather than printing and going on.
+  add_compile_options(-fsanitize=${SOILBIN_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${SOILBIN_SANITIZE})
+endif()
 
 add_subdirectory(geometry)
 add_subdirectory(sim)
@@ -38,4 +50,7 @@ if(SOILBIN_TESTS)
 endif()
 if(SOILBIN_BENCH)
   add_subdirectory(bench)
+endif()
+if(SOILBIN_FUZZ)
+  add_subdirectory(fuzz)
 endif()

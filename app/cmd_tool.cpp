@@ -6,6 +6,7 @@
 #include "app/commands.hpp"
 #include "app/scene_tool.hpp"
 #include "geometry/stl.hpp"
+#include "render/tool_image.hpp"
 #include "sim/checkpoint.hpp"
 
 namespace soilbin {
@@ -18,6 +19,10 @@ int run_tool_command(const ToolOptions& o) {
   Vec3 lo, hi;
   placed.bounds(lo, hi);
   if (!o.stl.empty()) write_stl(o.stl, placed, !o.ascii);
+  if (!o.png.empty()) {
+    ToolPanel panel{scene.tool.kind, tool.mesh, dimension_lines(scene.tool)};
+    draw_tool_figure({panel}, scene.tool.kind + ": " + tool.description, o.png, 560, 1000);
+  }
 
   nlohmann::ordered_json j;
   j["scene"] = scene.file;
@@ -35,6 +40,7 @@ int run_tool_command(const ToolOptions& o) {
                 tool.model.start.z() + tool.mount.z()};
   j["repairs"] = tool.check.repairs;
   if (!o.stl.empty()) j["stl"] = o.stl;
+  if (!o.png.empty()) j["png"] = o.png;
   if (o.json) {
     std::printf("%s\n", j.dump(2).c_str());
   } else {
@@ -46,6 +52,7 @@ int run_tool_command(const ToolOptions& o) {
                 tool.point_width, scene.tool.depth);
     for (const std::string& r : tool.check.repairs) std::printf("repaired: %s\n", r.c_str());
     if (!o.stl.empty()) std::printf("written to %s\n", o.stl.c_str());
+    if (!o.png.empty()) std::printf("drawn in %s\n", o.png.c_str());
   }
   return 0;
 }

@@ -1,6 +1,8 @@
 #pragma once
 // The soilbin subcommands; each returns the process exit code.
+#include <limits>
 #include <string>
+#include <vector>
 
 namespace soilbin {
 
@@ -18,6 +20,7 @@ int run_bed_command(const BedOptions& options);
 struct ToolOptions {
   std::string scene;
   std::string stl;     // write the mounted tool here
+  std::string png;     // draw the tool here
   bool ascii = false;  // ASCII STL instead of binary
   bool json = false;
 };
@@ -35,5 +38,19 @@ struct RunOptions {
 };
 
 int run_run_command(const RunOptions& options);
+
+struct RenderOptions {
+  std::string snapshot;
+  std::string view = "side", field = "speed";
+  std::string size;            // WxH
+  std::string out;             // PNG file
+  double centre = std::numeric_limits<double>::quiet_NaN();
+  double slab = 0.0;           // 0: one diameter
+  std::vector<double> camera;  // azimuth, elevation, zoom
+  bool bonds = false;
+  bool json = false;
+};
+
+int run_render_command(const RenderOptions& options);
 
 }  // namespace soilbin

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   tool_cmd->add_option("scene", tool.scene, "scene file (TOML) with a [tool] table")->required()->check(CLI::ExistingFile);
   tool_cmd->add_option("--stl", tool.stl, "write the mounted tool (bed coordinates) to this STL file");
   tool_cmd->add_flag("--ascii", tool.ascii, "ASCII STL instead of binary");
+  tool_cmd->add_option("--png", tool.png, "draw the tool (side view and a close-up of its point) into this PNG");
   tool_cmd->add_flag("--json", tool.json, "print the description as JSON on stdout");
 
   soilbin::RunOptions run;
@@ -38,6 +39,26 @@ int main(int argc, char** argv) {
       run_cmd->add_flag("--resume", run.resume, "continue a killed run from its folder's checkpoint (pass.sbck)");
   run_cmd->add_flag("--overwrite", run.overwrite, "replace the results of an earlier run in the output folder")
       ->excludes(resume_flag);
+
+  soilbin::RenderOptions render;
+  CLI::App* render_cmd = app.add_subcommand("render", "draw a figure of a snapshot written by a run (snapshot_*.sbsn)");
+  render_cmd->add_option("snapshot", render.snapshot, "snapshot file")->required()->check(CLI::ExistingFile);
+  render_cmd->add_option("--view", render.view, "side, front or 3d")
+      ->check(CLI::IsMember({"side", "front", "3d"}));
+  render_cmd->add_option("--field", render.field, "speed, displacement or force")
+      ->check(CLI::IsMember({"speed", "displacement", "force"}));
+  render_cmd->add_option("--size", render.size, "WIDTHxHEIGHT in pixels (default 1600x900)");
+  render_cmd->add_option("--out", render.out, "PNG file to write")->required();
+  render_cmd->add_option("--centre", render.centre,
+                         "slab middle, m: y for side (default the tool's mid-plane), x for front (default 50 mm "
+                         "behind the tip); for 3d the cut-away plane y");
+  render_cmd->add_option("--slab", render.slab, "slab thickness, m (default one particle diameter)")
+      ->check(CLI::PositiveNumber);
+  render_cmd->add_option("--camera", render.camera, "3d camera: azimuth,elevation,zoom (degrees, degrees, factor)")
+      ->delimiter(',')
+      ->expected(3);
+  render_cmd->add_flag("--bonds", render.bonds, "force field: draw intact bonds beneath the network");
+  render_cmd->add_flag("--json", render.json, "print what was drawn and measured as JSON");
 
   soilbin::StudyOptions study;
   CLI::App* cal_cmd = app.add_subcommand("calibrate", "sweep the study's parameter on its calibration tool");
@@ -58,6 +79,7 @@ int main(int argc, char** argv) {
     if (bed_cmd->parsed()) return soilbin::run_bed_command(bed);
     if (tool_cmd->parsed()) return soilbin::run_tool_command(tool);
     if (run_cmd->parsed()) return soilbin::run_run_command(run);
+    if (render_cmd->parsed()) return soilbin::run_render_command(render);
     if (cal_cmd->parsed()) return soilbin::run_calibrate_command(study);
     if (study_cmd->parsed()) return soilbin::run_study_command(study);
   } catch (const std::exception& e) {

@@ -2,6 +2,7 @@
 // (force.csv), the draft over the stable window (summary.json) and its plot (force.png).
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -19,7 +20,8 @@
 #include "app/progress.hpp"
 #include "app/vtk.hpp"
 #include "geometry/disturbed_area.hpp"
-#include "render/slice.hpp"
+#include "app/figures.hpp"
+#include "sim/snapshot.hpp"
 #include "sim/hash.hpp"
 #include "app/scene_tool.hpp"
 #include "render/plot.hpp"
@@ -96,7 +98,7 @@ namespace {
 // What a checkpoint keeps of the pass beyond the engine's state.
 struct PassProgress {
   std::uint64_t step = 0;
-  double dt = 0.0, next_vtk = 0.0, disturbed_area = -1.0;
+  double dt = 0.0, next_vtk = 0.0, snapshots_done = 0.0;
   std::vector<ForceRow> rows;
 };
 
@@ -104,7 +106,7 @@ std::string encode(const PassProgress& p) {
   std::string out(reinterpret_cast<const char*>(&p.step), sizeof p.step);
   out.append(reinterpret_cast<const char*>(&p.dt), sizeof p.dt);
   out.append(reinterpret_cast<const char*>(&p.next_vtk), sizeof p.next_vtk);
-  out.append(reinterpret_cast<const char*>(&p.disturbed_area), sizeof p.disturbed_area);
+  out.append(reinterpret_cast<const char*>(&p.snapshots_done), sizeof p.snapshots_done);
   out.append(reinterpret_cast<const char*>(p.rows.data()), p.rows.size() * sizeof(ForceRow));
   return out;
 }
@@ -117,60 +119,32 @@ PassProgress decode(const std::string& blob, const std::string& path) {
   std::memcpy(&p.step, blob.data(), sizeof p.step);
   std::memcpy(&p.dt, blob.data() + sizeof p.step, sizeof p.dt);
   std::memcpy(&p.next_vtk, blob.data() + sizeof p.step + sizeof p.dt, sizeof p.next_vtk);
-  std::memcpy(&p.disturbed_area, blob.data() + sizeof p.step + 2 * sizeof(double), sizeof p.disturbed_area);
+  std::memcpy(&p.snapshots_done, blob.data() + sizeof p.step + 2 * sizeof(double), sizeof p.snapshots_done);
   p.rows.resize((blob.size() - head) / sizeof(ForceRow));
   if (!p.rows.empty()) std::memcpy(static_cast<void*>(p.rows.data()), blob.data() + head, blob.size() - head);
   return p;
 }
 
-// The velocity field on a side slice through the tool's mid-plane and on a front slice
-// behind its tip, with the disturbed region of the front slice (DESIGN.md section 5):
-// particles faster than 5 % of the tool's speed, the alpha shape of their centres (alpha
-// radius 1.5 diameters) widened by their radius. Returns its area in m^2.
-double write_field_figures(const Scene& scene, const Data& d, const TriangleMesh& tool_now, double tip,
-                           const std::string& out) {
-  std::vector<double> speed(d.particles.size());
-  for (std::size_t k = 0; k < speed.size(); ++k) speed[k] = d.particles.velocity[k].norm();
-  SliceFigure fig;
-  fig.thickness = scene.run.slab;
-  fig.field_label = "particle speed (m/s)";
-  fig.value_max = scene.tool.speed;
-  const double L = scene.bed.bin.length, W = scene.bed.bin.width, H = scene.bed.height;
-  char name[160];
-  fig.view = "side";
-  fig.centre = scene.tool.lateral;
-  fig.lo = Vec3(0.0, -0.5 * W, 0.0);
-  fig.hi = Vec3(L, 0.5 * W, H + 0.05);
-  std::snprintf(name, sizeof name, "Velocity field, side slice y = %.3f m (%.0f mm thick), tip at %.3f m", fig.centre,
-                1000 * fig.thickness, tip);
-  fig.title = name;
-  std::snprintf(name, sizeof name, "velocity_side_tip%04ld.png", std::lround(1000 * tip));
-  draw_slice(fig, d.particles.position, d.particles.radius, speed, tool_now, (fs::path(out) / name).string());
-  fig.view = "front";
-  fig.centre = tip - scene.run.behind;
-  fig.height = 800;
-  std::vector<Vec2> disturbed;
-  double radius = 0.0;
-  for (std::size_t k = 0; k < speed.size(); ++k) {
-    const Vec3& x = d.particles.position[k];
-    if (std::abs(x.x() - fig.centre) > 0.5 * fig.thickness || speed[k] <= 0.05 * scene.tool.speed) continue;
-    disturbed.emplace_back(x.y(), x.z());
-    radius = std::max(radius, d.particles.radius[k]);
-  }
-  const DisturbedRegion region = disturbed_region(disturbed, radius > 0 ? radius : 0.5 * scene.bed.diameter,
-                                                  1.5 * scene.bed.diameter);
-  for (const auto& seg : region.outline)
-    fig.outline.push_back({Vec3(fig.centre, seg[0].x(), seg[0].y()), Vec3(fig.centre, seg[1].x(), seg[1].y())});
-  std::snprintf(name, sizeof name, "disturbed area %.1f cm2 (%zu particles faster than %.2f m/s)", 1e4 * region.area,
-                disturbed.size(), 0.05 * scene.tool.speed);
-  fig.note = name;
-  std::snprintf(name, sizeof name, "Velocity field, front slice x = %.3f m (%.0f mm behind the tip)", fig.centre,
-                1000 * scene.run.behind);
-  fig.title = name;
-  std::snprintf(name, sizeof name, "velocity_front_tip%04ld.png", std::lround(1000 * tip));
-  // The tool is left out of the front slice: its shank would hide the slice.
-  draw_slice(fig, d.particles.position, d.particles.radius, speed, TriangleMesh{}, (fs::path(out) / name).string());
-  return region.area;
+// A snapshot of the pass now, saved beside its figures (`soilbin render` redraws it).
+nlohmann::ordered_json write_snapshot(const Scene& scene, const Data& d, const TriangleMesh& tool_now, double tip,
+                                      const std::string& out) {
+  Snapshot snap = take_snapshot(d, tool_now);
+  snap.scene = scene.file;
+  snap.time = d.time;
+  snap.tip = tip;
+  snap.tool_speed = scene.tool.speed;
+  snap.tool_lateral = scene.tool.lateral;
+  snap.bin_lo = Vec3(0.0, -0.5 * scene.bed.bin.width, 0.0);
+  snap.bin_hi = Vec3(scene.bed.bin.length, 0.5 * scene.bed.bin.width, scene.bed.height);
+  snap.diameter = scene.bed.diameter;
+  char tag[32];
+  std::snprintf(tag, sizeof tag, "tip%04ld", std::lround(1000 * tip));
+  const std::string file = std::string("snapshot_") + tag + ".sbsn";
+  save_snapshot((fs::path(out) / file).string(), snap);
+  nlohmann::ordered_json j = write_snapshot_figures(snap, scene.figures, out, tag);
+  j["snapshot"] = file;
+  write_file_atomically((fs::path(out) / (std::string("snapshot_") + tag + ".json")).string(), j.dump(2) + "\n");
+  return j;
 }
 
 }  // namespace
@@ -211,7 +185,9 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, Fold
   const double end_at = scene.run.end_at;
   const auto total_steps = static_cast<std::uint64_t>(std::ceil((end_at - tip0) / speed / model.dt));
   std::vector<ForceRow> rows = resumed.rows;
-  double disturbed_area = resumed.disturbed_area;
+  std::vector<double> snapshot_at = scene.figures.snapshots;
+  std::sort(snapshot_at.begin(), snapshot_at.end());
+  auto snapshots_done = static_cast<std::size_t>(resumed.snapshots_done);
   Progress progress(quiet);
   // VTK frames every vtk_every metres of travel, named by the tip's position in mm.
   double next_vtk = resume ? resumed.next_vtk : scene.run.vtk_every > 0 ? tip0 : 1e300;
@@ -239,10 +215,13 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, Fold
     if (s % 100 == 0) check_state(scene, d, d.step);
     const double tip_now = tool.model.origin_at(d.time).x();
     const double tip_before = tool.model.origin_at(d.time - model.dt).x();
-    if (scene.run.snapshot_at >= 0 && tip_before < scene.run.snapshot_at && tip_now >= scene.run.snapshot_at) {
-      TriangleMesh placed = tool.mesh;
-      placed.transform(Eigen::Matrix3d::Identity(), tool.model.origin_at(d.time));
-      disturbed_area = write_field_figures(scene, d, placed, tip_now, out);
+    while (snapshots_done < snapshot_at.size() && tip_now >= snapshot_at[snapshots_done]) {
+      if (tip_before < snapshot_at[snapshots_done]) {  // (not a position the pass started beyond)
+        TriangleMesh placed = tool.mesh;
+        placed.transform(Eigen::Matrix3d::Identity(), tool.model.origin_at(d.time));
+        write_snapshot(scene, d, placed, tip_now, out);
+      }
+      ++snapshots_done;
     }
     if (tip_now >= next_vtk) {
       write_vtk(tip_now);
@@ -258,7 +237,7 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, Fold
     const bool by_clock = scene.run.checkpoint_minutes > 0 &&
                           now - last_checkpoint > std::chrono::duration<double>(60.0 * scene.run.checkpoint_minutes);
     if ((by_steps || by_clock) && s < total_steps) {
-      save_checkpoint(checkpoint_path, d, run_key, encode({s, model.dt, next_vtk, disturbed_area, rows}));
+      save_checkpoint(checkpoint_path, d, run_key, encode({s, model.dt, next_vtk, static_cast<double>(snapshots_done), rows}));
       last_checkpoint = now;
     }
   }
@@ -306,7 +285,31 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, Fold
   j["draft_std"] = draft.stdev;
   j["vertical_mean"] = vertical.mean;
   j["lateral_mean"] = lateral.mean;
-  if (disturbed_area >= 0) j["disturbed_area_front_cm2"] = 1e4 * disturbed_area;
+  // The snapshots' records, read back from their files (so that a resumed run has them all).
+  nlohmann::ordered_json snapshots = nlohmann::ordered_json::array();
+  for (const auto& e : fs::directory_iterator(out)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("snapshot_tip", 0) == 0 && e.path().extension() == ".json") {
+      std::ifstream in(e.path());
+      snapshots.push_back(nlohmann::ordered_json::parse(in));
+    }
+  }
+  std::sort(snapshots.begin(), snapshots.end(),
+            [](const nlohmann::ordered_json& a, const nlohmann::ordered_json& b) { return a["tip"] < b["tip"]; });
+  DisturbedAreas areas;
+  if (!snapshots.empty()) {
+    const auto& first = snapshots[0]["disturbed_area_cm2"];
+    areas.front_speed = first["front"]["speed"];
+    areas.front_displacement = first["front"]["displacement"];
+    areas.side_speed = first["side"]["speed"];
+    areas.side_displacement = first["side"]["displacement"];
+    j["disturbed_area_front_cm2"] = areas.front_speed;
+    j["disturbed_area_front_displacement_cm2"] = areas.front_displacement;
+    j["disturbed_area_side_cm2"] = areas.side_speed;
+    j["disturbed_area_side_displacement_cm2"] = areas.side_displacement;
+    j["disturbed_at_tip"] = snapshots[0]["tip"];
+  }
+  j["snapshots"] = snapshots;
   j["bonds_broken"] = d.bonds.broken_total;
   j["list_builds"] = d.list_builds;
   double fastest = 0.0;
@@ -329,7 +332,7 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, Fold
   result.wall_seconds = wall_seconds;
   result.steps = total_steps;
   result.bed_cached = bed.cached;
-  result.disturbed_area_cm2 = disturbed_area >= 0 ? 1e4 * disturbed_area : -1.0;
+  result.disturbed = areas;
   return result;
 }
 
@@ -351,7 +354,10 @@ PassResult read_pass(const std::string& out) {
     r.dt = j.at("dt");
     r.steps = j.at("steps");
     r.wall_seconds = j.at("wall_seconds");
-    r.disturbed_area_cm2 = j.value("disturbed_area_front_cm2", -1.0);
+    r.disturbed.front_speed = j.value("disturbed_area_front_cm2", -1.0);
+    r.disturbed.front_displacement = j.value("disturbed_area_front_displacement_cm2", -1.0);
+    r.disturbed.side_speed = j.value("disturbed_area_side_cm2", -1.0);
+    r.disturbed.side_displacement = j.value("disturbed_area_side_displacement_cm2", -1.0);
   } catch (const std::exception& e) {
     throw std::runtime_error(summary_path + ": damaged (" + e.what() + ")");
   }

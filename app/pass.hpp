@@ -13,12 +13,18 @@ struct ForceRow {
   double time, tip, fx, fy, fz, mx, my, mz;  // the soil's force and moment on the tool
 };
 
+// Disturbed areas (cm^2) at the pass's first snapshot, on the front and side slices, by speed
+// and by displacement (-1: none measured).
+struct DisturbedAreas {
+  double front_speed = -1, front_displacement = -1, side_speed = -1, side_displacement = -1;
+};
+
 struct PassResult {
   std::vector<ForceRow> rows;
   double draft_mean = 0, draft_std = 0, vertical_mean = 0, lateral_mean = 0;
   std::size_t stable_samples = 0, particles = 0, bonds_broken = 0;
   double dt = 0, wall_seconds = 0;
-  double disturbed_area_cm2 = -1;  // front slice at the snapshot (-1: none)
+  DisturbedAreas disturbed;
   std::uint64_t steps = 0;
   bool bed_cached = false;
 };

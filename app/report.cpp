@@ -95,31 +95,46 @@ void write_study_report(const Study& s, const std::string& root, const std::vect
   if (std::all_of(s.points.begin(), s.points.end(), [](const StudyPoint& p) { return p.paper > 0; }))
     md << "; paper " << ranking([&](std::size_t k) { return s.points[k].paper; });
   md << ".\n\n";
-  md << "| point | disturbed area, front slice (cm2) | vertical force (N) | lateral force (N) | bonds broken | particles | steps | wall (s) |\n"
-     << "|---|---|---|---|---|---|---|---|\n";
+  md << "| point | disturbed area, front slice (cm2) | front, by displacement (cm2) | side slice (cm2) | side, by displacement (cm2) | vertical force (N) | lateral force (N) | bonds broken | particles | steps | wall (s) |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  auto area = [&](double a) { return a >= 0 ? f("%.0f", a) : std::string("-"); };
   for (std::size_t k = 0; k < s.points.size(); ++k)
-    md << "| " << s.points[k].name << " | "
-       << (points[k].disturbed_area_cm2 >= 0 ? f("%.0f", points[k].disturbed_area_cm2) : "-") << " | "
+    md << "| " << s.points[k].name << " | " << area(points[k].disturbed.front_speed) << " | "
+       << area(points[k].disturbed.front_displacement) << " | " << area(points[k].disturbed.side_speed) << " | "
+       << area(points[k].disturbed.side_displacement) << " | "
        << f("%.0f", points[k].vertical_mean) << " | "
        << f("%.0f", points[k].lateral_mean) << " | " << points[k].bonds_broken << " | " << points[k].particles << " | "
        << points[k].steps << " | " << f("%.0f", points[k].wall_seconds) << " |\n";
   md << "\n![draft against travel](fig7_draft_vs_travel.png)\n\n![stable section](fig8_stable_section.png)\n\n";
-  // Figure 9: each point's velocity field with the tip at mid-bin (written by its pass).
-  md << "## Velocity fields (Figure 9)\n\n";
-  for (const StudyPoint& p : s.points) {
-    const fs::path dir = fs::path(root) / "points" / p.name;
-    std::vector<std::string> images;
-    if (fs::exists(dir))
-      for (const auto& e : fs::directory_iterator(dir)) {
-        const std::string name = e.path().filename().string();
-        if (name.rfind("velocity_", 0) == 0 && e.path().extension() == ".png") images.push_back(name);
-      }
-    std::sort(images.begin(), images.end(), std::greater<>());  // side before front
-    for (const std::string& name : images) md << "![" << p.name << " " << name << "](points/" << p.name << "/" << name << ")\n";
-    md << "\n";
-  }
-  md << "The disturbed region (red outline on the front slices): particles faster than 5 % of the tool's speed, "
-     << "alpha shape of their centres widened by their radius. Not yet in this report: the contact-force fields.\n";
+  // Figures 9 and 10: each point's fields at its first snapshot (written by its pass).
+  auto figures_of = [&](const std::string& heading, const std::string& field, const std::string& caption) {
+    md << "## " << heading << "\n\n";
+    for (const StudyPoint& p : s.points) {
+      const fs::path dir = fs::path(root) / "points" / p.name;
+      std::vector<std::string> images;
+      if (fs::exists(dir))
+        for (const auto& e : fs::directory_iterator(dir)) {
+          const std::string name = e.path().filename().string();
+          if (name.rfind(field + "_", 0) == 0 && e.path().extension() == ".png") images.push_back(name);
+        }
+      // side, front, then 3d; the earliest snapshot first.
+      auto rank = [](const std::string& n) { return n.find("_side_") != std::string::npos ? 0 : n.find("_front_") != std::string::npos ? 1 : 2; };
+      std::sort(images.begin(), images.end(), [&](const std::string& a, const std::string& b) {
+        return rank(a) != rank(b) ? rank(a) < rank(b) : a < b;
+      });
+      for (const std::string& name : images)
+        md << "![" << p.name << " " << name << "](points/" << p.name << "/" << name << ")\n";
+      md << "\n";
+    }
+    md << caption << "\n\n";
+  };
+  figures_of("Velocity fields (Figure 9)", "speed",
+             "The disturbed region (red outline on the slices): particles of the slab faster than 5 % of the tool's "
+             "speed, the alpha shape of their centres widened by their radius (DESIGN.md section 5).");
+  figures_of("Contact-force fields", "force",
+             "Segments join the centres of touching or bonded particles, their width and colour by the force they "
+             "carry; the tool's contacts are drawn from the particle to the contact point.");
+  figures_of("Displacement fields", "displacement", "Displacement of each particle since the start of the pass.");
   write_file_atomically((fs::path(root) / "report.md").string(), md.str());
 }
 

@@ -293,9 +293,6 @@ Scene load_scene(const std::string& path) {
   s.run.record_every = static_cast<int>(run.integer("record_every", 10, 1, 1000000));
   s.run.end_at = run.number("end_at", s.bed.bin.length, 0.0, 1e3);
   s.run.vtk_every = run.number("vtk_every", 0.25, 0.0, 1e3);
-  s.run.snapshot_at = run.number("snapshot_at", 0.5 * s.bed.bin.length, -1e3, 1e3);
-  s.run.slab = run.number("slab", 0.04, 1e-4, 10.0);
-  s.run.behind = run.number("behind", 0.05, -10.0, 10.0);
   s.run.checkpoint_minutes = run.number("checkpoint_minutes", 10.0, 0.0, 1e6);
   s.run.checkpoint_every = static_cast<int>(run.integer("checkpoint_every", 0, 0, 1000000000));
   s.run.stable_from = run.number("stable_from", std::min(0.7, 0.7 / 1.5 * s.bed.bin.length), -1e3, 1e3);
@@ -306,6 +303,51 @@ Scene load_scene(const std::string& path) {
     throw SceneError("scene " + path + ": the default draft window does not fit this bin; set [run] stable_from and stable_to");
   }
   run.finish();
+
+  Table figures = top.table("figures");
+  FigureSpec& f = s.figures;
+  if (figures.has("snapshots")) {
+    f.snapshots = figures.numbers("snapshots");
+    for (double x : f.snapshots)
+      if (!std::isfinite(x) || x < -1e3 || x > 1e3)
+        Table::fail(*figures.raw("snapshots"), "[figures] snapshots must be tip positions in metres", "e.g. [0.75]");
+  } else {
+    f.snapshots = {0.5 * s.bed.bin.length};
+  }
+  if (figures.has("images")) {
+    f.images = figures.texts("images");
+    const std::set<std::string> views = {"side", "front", "3d"}, fields = {"speed", "displacement", "force"};
+    for (const std::string& image : f.images) {
+      const auto colon = image.find(':');
+      if (colon == std::string::npos || !views.count(image.substr(0, colon)) || !fields.count(image.substr(colon + 1)))
+        Table::fail(*figures.raw("images"), "[figures] images: \"" + image + "\" is not view:field",
+                    "views side, front, 3d; fields speed, displacement, force (e.g. \"side:speed\")");
+    }
+  }
+  const std::vector<double> size = figures.numbers("size");
+  if (!size.empty()) {
+    if (size.size() != 2 || size[0] < 400 || size[1] < 240 || size[0] > 8192 || size[1] > 8192 ||
+        size[0] != std::floor(size[0]) || size[1] != std::floor(size[1]))
+      Table::fail(*figures.raw("size"), "[figures] size must be [width, height] in pixels", "400..8192 x 240..8192");
+    f.width = static_cast<int>(size[0]);
+    f.height = static_cast<int>(size[1]);
+  }
+  f.slab = figures.number("slab", s.bed.diameter, 1e-4, 10.0);
+  f.behind = figures.number("behind", 0.05, -10.0, 10.0);
+  f.speed_threshold = figures.number("speed_threshold", 0.05, 0.0, 10.0);
+  f.displacement_threshold = figures.number("displacement_threshold", 0.5, 0.0, 100.0);
+  f.alpha = figures.number("alpha", 1.5, 0.5, 100.0);
+  const std::vector<double> camera = figures.numbers("camera");
+  if (!camera.empty()) {
+    if (camera.size() != 3 || !(camera[2] > 0) || std::abs(camera[1]) >= 90)
+      Table::fail(*figures.raw("camera"), "[figures] camera must be [azimuth, elevation, zoom]",
+                  "degrees, degrees (-90..90), zoom > 0");
+    f.azimuth = camera[0];
+    f.elevation = camera[1];
+    f.zoom = camera[2];
+  }
+  f.bonds = figures.boolean("bonds", false);
+  figures.finish();
 
   top.finish();
   s.model.walls = bin_walls(s.bed.bin);

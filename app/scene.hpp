@@ -36,11 +36,22 @@ struct RunSpec {
   double stable_to = 1.4;
   double end_at = 0.0;        // m: tip position where the pass ends (0: the bin's far end)
   double vtk_every = 0.25;    // m of travel between VTK frames (0: none)
-  double snapshot_at = 0.0;   // tip position (m) of the field figures (0: mid-bin; < 0: none)
-  double slab = 0.04;         // thickness of the figures' slices, m
-  double behind = 0.05;       // the front slice lies this far behind the tip, m
   double checkpoint_minutes = 10.0;  // wall-clock minutes between checkpoints (0: none)
   int checkpoint_every = 0;          // also every this many steps (0: none)
+};
+
+// The [figures] table: snapshots of the pass and the images drawn of them.
+struct FigureSpec {
+  std::vector<double> snapshots;        // tip positions (m); default: mid-bin
+  std::vector<std::string> images = {"side:speed", "front:speed", "side:force", "3d:speed"};  // view:field
+  int width = 1600, height = 900;
+  double slab = 0.0;                    // slice thickness, m (0: one particle diameter)
+  double behind = 0.05;                 // the front slice lies this far behind the tip, m
+  double speed_threshold = 0.05;        // disturbed: faster than this fraction of the tool's speed
+  double displacement_threshold = 0.5;  // disturbed (second measure): moved more than this many diameters
+  double alpha = 1.5;                   // alpha radius of the disturbed region, diameters
+  double azimuth = 35.0, elevation = 25.0, zoom = 1.0;  // the 3d view's camera
+  bool bonds = false;                   // force images: intact bonds drawn beneath the network
 };
 
 struct Scene {
@@ -54,6 +65,7 @@ struct Scene {
   std::string cache_dir = "output/cache";
   ToolSpec tool;
   RunSpec run;
+  FigureSpec figures;
 };
 
 Scene load_scene(const std::string& path);

@@ -1,5 +1,6 @@
 #include "app/scene_tool.hpp"
 
+#include <cstdio>
 #include <memory>
 
 #include "geometry/stl.hpp"
@@ -49,6 +50,46 @@ PreparedTool prepare_tool(const Scene& scene) {
   t.model.ks = spec.ks;
   t.model.friction = spec.friction;
   return t;
+}
+
+std::vector<std::string> dimension_lines(const ToolSpec& spec) {
+  const SubsoilerParams& p = spec.shape;
+  std::vector<std::string> out;
+  auto mm = [&](const char* symbol, double v, const char* what) {
+    char b[120];
+    std::snprintf(b, sizeof b, "%s = %.0f mm (%s)", symbol, 1000 * v, what);
+    out.push_back(b);
+  };
+  auto deg = [&](const char* symbol, double v, const char* what) {
+    char b[120];
+    std::snprintf(b, sizeof b, "%s = %.0f deg (%s)", symbol, v, what);
+    out.push_back(b);
+  };
+  const std::string& k = spec.kind;
+  if (k == "T1") {
+    mm("D2", p.D2, "wing span"); mm("D1", p.D1, "span at wing edge"); mm("H1", p.H1, "wing height");
+    deg("alpha", p.alpha, "wing sweep"); deg("beta", p.beta, "wing lift");
+  }
+  if (k == "T1" || k == "T2") {
+    mm("L1", p.L1, "body length"); deg("mu", p.mu, "nose angle");
+  }
+  if (k == "T3") {
+    mm("L3", p.L3, "exposed chisel"); mm("H2", p.H2, "chisel thickness"); deg("phi", p.phi, "bevel");
+  }
+  if (k == "T4") {
+    mm("L2", p.L2, "exposed chisel"); mm("H3", p.H3, "chisel thickness"); deg("epsilon", p.epsilon, "bevel");
+  }
+  if (k == "T3" || k == "T4") mm("L4", p.L4, "mounting length");
+  if (k == "arc") {
+    mm("R", p.arc_radius, "arc radius (assumed)"); deg("lift", p.arc_lift, "tip lift (assumed)");
+    mm("tip", p.arc_tip_width, "tip width (assumed)");
+    return out;
+  }
+  if (k == "stl") return out;
+  mm("w", p.w, "point width"); deg("delta", p.delta, "point lift");
+  mm("M1", p.M1, "shank length"); mm("M2", p.M2, "straight part"); mm("N", p.N, "shank chord");
+  mm("s", p.s, "shank thickness"); deg("gamma", p.gamma, "shank angle");
+  return out;
 }
 
 }  // namespace soilbin

@@ -21,4 +21,8 @@ struct PreparedTool {
 // Throws GeometryError or SceneError naming the scene or STL file.
 PreparedTool prepare_tool(const Scene& scene);
 
+// The Table 1 dimensions of a tool of this kind (and of the shank), as lines of text for
+// its drawing, e.g. "L1 = 257 mm (body length)".
+std::vector<std::string> dimension_lines(const ToolSpec& spec);
+
 }  // namespace soilbin

@@ -4,11 +4,9 @@
 #include <array>
 #include <vector>
 
-#include <Eigen/Core>
+#include "sim/vec.hpp"
 
 namespace soilbin {
-
-using Vec2 = Eigen::Vector2d;
 
 struct DisturbedRegion {
   double area = 0.0;                          // m^2

@@ -3,6 +3,6 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-add_library(soilbin_render STATIC plot.cpp colormap.cpp slice.cpp)
+add_library(soilbin_render STATIC plot.cpp colormap.cpp camera.cpp gl_canvas.cpp figure_frame.cpp field_image.cpp tool_image.cpp)
 target_include_directories(soilbin_render PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(soilbin_render PUBLIC Eigen3::Eigen PRIVATE PkgConfig::CAIRO PkgConfig::OSMESA)
+target_link_libraries(soilbin_render PUBLIC soilbin_sim Eigen3::Eigen PRIVATE PkgConfig::CAIRO PkgConfig::OSMESA)

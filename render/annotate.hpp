@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 #include <string>
+#include <unistd.h>
 
 namespace soilbin::annotate {
 
@@ -33,6 +35,19 @@ inline void text(cairo_t* c, double x, double y, const std::string& s, double al
   cairo_text_extents(c, s.c_str(), &e);
   cairo_move_to(c, x - align_x * e.width - e.x_bearing, y - align_y * e.height - e.y_bearing);
   cairo_show_text(c, s.c_str());
+}
+
+// Writes the surface as a PNG atomically (a temporary file beside it, then a rename), and
+// destroys the surface; throws naming the file when it cannot be written.
+inline void write_png_atomically(cairo_surface_t* surface, const std::string& path) {
+  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
+  const cairo_status_t status = cairo_surface_write_to_png(surface, tmp.c_str());
+  cairo_surface_destroy(surface);
+  if (status != CAIRO_STATUS_SUCCESS || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write " + path + ": " +
+                             (status != CAIRO_STATUS_SUCCESS ? cairo_status_to_string(status) : "rename failed"));
+  }
 }
 
 }  // namespace soilbin::annotate

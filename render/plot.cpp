@@ -141,9 +141,7 @@ void draw_plot(const Plot& p, const std::string& png_path) {
     ly += 22;
   }
   cairo_destroy(c);
-  const cairo_status_t status = cairo_surface_write_to_png(surface, png_path.c_str());
-  cairo_surface_destroy(surface);
-  if (status != CAIRO_STATUS_SUCCESS) throw std::runtime_error("cannot write " + png_path + ": " + cairo_status_to_string(status));
+  annotate::write_png_atomically(surface, png_path);
 }
 
 }  // namespace soilbin

@@ -11,6 +11,7 @@ add_library(soilbin_sim STATIC
   measure.cpp
   neighbor_grid.cpp
   renumber.cpp
+  snapshot.cpp
   timestep.cpp
   tool_force.cpp
   walls.cpp

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "sim/binary_io.hpp"
 #include "sim/hash.hpp"
 
 namespace soilbin {
@@ -16,59 +17,6 @@ namespace soilbin {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'O', 'I', 'L', 'B', 'I', 'N', '\x1a'};
-
-class Writer {
- public:
-  template <class T>
-  void put(const T& v) {
-    static_assert(std::is_trivially_copyable<T>::value, "plain data only");
-    const char* c = reinterpret_cast<const char*>(&v);
-    bytes_.insert(bytes_.end(), c, c + sizeof(T));
-  }
-  template <class T>
-  void put_vector(const std::vector<T>& v) {
-    put<std::uint64_t>(v.size());
-    const char* c = reinterpret_cast<const char*>(v.data());
-    bytes_.insert(bytes_.end(), c, c + v.size() * sizeof(T));
-  }
-  std::string& bytes() { return bytes_; }
-
- private:
-  std::string bytes_;
-};
-
-class Reader {
- public:
-  Reader(const std::string& bytes, std::size_t at, std::size_t end, const std::string& path)
-      : bytes_(bytes), at_(at), end_(end), path_(path) {}
-  template <class T>
-  T get() {
-    need(sizeof(T));
-    T v;
-    std::memcpy(&v, bytes_.data() + at_, sizeof(T));
-    at_ += sizeof(T);
-    return v;
-  }
-  template <class T>
-  void get_vector(std::vector<T>& v) {
-    const auto n = get<std::uint64_t>();
-    if (n > (end_ - at_) / sizeof(T)) fail("a section is longer than the file");
-    v.resize(n);
-    if (n > 0) std::memcpy(static_cast<void*>(v.data()), bytes_.data() + at_, n * sizeof(T));
-    at_ += n * sizeof(T);
-  }
-  [[noreturn]] void fail(const std::string& why) const {
-    throw std::runtime_error("checkpoint " + path_ + ": " + why);
-  }
-
- private:
-  void need(std::size_t n) const {
-    if (end_ - at_ < n) fail("truncated");
-  }
-  const std::string& bytes_;
-  std::size_t at_, end_;
-  const std::string& path_;
-};
 
 template <class T>
 std::size_t count_of(const std::vector<T>& v) { return v.size(); }
@@ -89,7 +37,7 @@ void write_file_atomically(const std::string& path, const std::string& text) {
 }
 
 void save_checkpoint(const std::string& path, const Data& d, std::uint64_t model_key, const std::string& extra) {
-  Writer w;
+  BinaryWriter w;
   w.put(d.step);
   w.put(d.time);
   w.put(d.list_builds);
@@ -115,14 +63,14 @@ void save_checkpoint(const std::string& path, const Data& d, std::uint64_t model
   w.put_vector(std::vector<char>(extra.begin(), extra.end()));
 
   std::string file(kMagic, sizeof kMagic);
-  Writer head;
+  BinaryWriter head;
   head.put(kCheckpointVersion);
   head.put<std::uint32_t>(0);
   head.put(model_key);
   head.put<std::uint64_t>(w.bytes().size());
   file += head.bytes();
   file += w.bytes();
-  Writer tail;
+  BinaryWriter tail;
   tail.put(fnv1a(w.bytes().data(), w.bytes().size()));
   file += tail.bytes();
   write_file_atomically(path, file);
@@ -133,10 +81,10 @@ Data load_checkpoint(const std::string& path, std::uint64_t model_key, std::stri
   if (!in) throw std::runtime_error("checkpoint " + path + ": cannot open");
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::size_t header = sizeof kMagic + 4 + 4 + 8 + 8;
-  Reader top(bytes, 0, bytes.size(), path);
+  BinaryReader top(bytes, 0, bytes.size(), "checkpoint", path);
   if (bytes.size() < header + 8 || std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
     top.fail("not a soilbin checkpoint (bad magic or too short)");
-  Reader h(bytes, sizeof kMagic, header, path);
+  BinaryReader h(bytes, sizeof kMagic, header, "checkpoint", path);
   const auto version = h.get<std::uint32_t>();
   h.get<std::uint32_t>();
   const auto key = h.get<std::uint64_t>();
@@ -151,7 +99,7 @@ Data load_checkpoint(const std::string& path, std::uint64_t model_key, std::stri
   if (model_key != 0 && key != model_key)
     top.fail("written for another model (key " + hex64(key) + ", expected " + hex64(model_key) + ")");
 
-  Reader r(bytes, header, header + payload, path);
+  BinaryReader r(bytes, header, header + payload, "checkpoint", path);
   Data d;
   d.step = r.get<std::uint64_t>();
   d.time = r.get<double>();

@@ -7,6 +7,7 @@
 
 namespace soilbin {
 
+using Vec2 = Eigen::Vector2d;
 using Vec3 = Eigen::Vector3d;
 using Index = std::uint32_t;
 

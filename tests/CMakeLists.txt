@@ -14,13 +14,14 @@ add_executable(soilbin_tests
   test_stl.cpp
   test_subsoiler.cpp
   test_plot.cpp
-  test_slice.cpp
   test_disturbed.cpp
   test_scene.cpp
   test_vtk.cpp
   test_resume.cpp
   test_regression.cpp
   test_output_folder.cpp
+  test_render.cpp
+  test_golden.cpp
 )
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO_TESTS REQUIRED IMPORTED_TARGET cairo)
@@ -29,6 +30,8 @@ target_compile_definitions(soilbin_tests PRIVATE SOILBIN_TEST_DATA="${CMAKE_CURR
                                                  SOILBIN_SCENES="${PROJECT_SOURCE_DIR}/scenes"
                                                  SOILBIN_BAD_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/bad"
                                                  SOILBIN_REFERENCES="${CMAKE_CURRENT_SOURCE_DIR}/reference"
+                                                 SOILBIN_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+                                                 SOILBIN_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}"
                                                  SOILBIN_EXE="$<TARGET_FILE:soilbin>")
 add_dependencies(soilbin_tests soilbin)
 include(GoogleTest)
