@@ -8,7 +8,9 @@
 #include <sstream>
 
 #include "app/study.hpp"
+#include "app/scene_tool.hpp"
 #include "render/plot.hpp"
+#include "render/tool_image.hpp"
 #include "sim/checkpoint.hpp"
 
 namespace soilbin {
@@ -55,11 +57,24 @@ void write_study_report(const Study& s, const std::string& root, const std::vect
   const double from = first.run.stable_from, to = first.run.stable_to;
   draw_plot(draft_plot(s, points, from, to, false), (fs::path(root) / "fig7_draft_vs_travel.png").string());
   draw_plot(draft_plot(s, points, from, to, true), (fs::path(root) / "fig8_stable_section.png").string());
+  // Figure 1: the calibration subsoiler and the points, each on its shank, with Table 1's dimensions.
+  std::vector<ToolPanel> panels;
+  {
+    const Scene cal = load_scene(s.calibration_scene);
+    panels.push_back({"calibration (" + cal.tool.kind + ")", prepare_tool(cal).mesh, dimension_lines(cal.tool)});
+  }
+  for (const StudyPoint& p : s.points) {
+    const Scene scene = load_scene(p.scene);
+    panels.push_back({p.name, prepare_tool(scene).mesh, dimension_lines(scene.tool)});
+  }
+  draw_tool_figure(panels, "The tools of the study (reconstructed from Table 1; docs/geometry.md)",
+                   (fs::path(root) / "fig1_tools.png").string());
 
   std::ostringstream md;
   md << "# " << s.name << "\n\n"
      << "Produced by `soilbin study " << s.file << "`. Every number below is what this run computed; the paper's "
      << "values (PFC3D) stand beside ours for comparison, not as targets.\n\n";
+  md << "![the tools](fig1_tools.png)\n\n";
   md << "## Calibration (Table 3)\n\n"
      << "Calibration tool: `" << s.calibration_scene << "`, measured draft " << f("%.0f", s.measured) << " N.\n\n"
      << "| " << s.parameter << " (N/m) | soilbin draft (N) | sd (N) | RE (%) | paper draft (N) | paper RE (%) |\n"
@@ -108,7 +123,9 @@ void write_study_report(const Study& s, const std::string& root, const std::vect
   md << "\n![draft against travel](fig7_draft_vs_travel.png)\n\n![stable section](fig8_stable_section.png)\n\n";
   // Figures 9 and 10: each point's fields at its first snapshot (written by its pass).
   auto figures_of = [&](const std::string& heading, const std::string& field, const std::string& caption) {
-    md << "## " << heading << "\n\n";
+    std::ostringstream part;
+    bool any = false;
+    part << "## " << heading << "\n\n";
     for (const StudyPoint& p : s.points) {
       const fs::path dir = fs::path(root) / "points" / p.name;
       std::vector<std::string> images;
@@ -123,10 +140,12 @@ void write_study_report(const Study& s, const std::string& root, const std::vect
         return rank(a) != rank(b) ? rank(a) < rank(b) : a < b;
       });
       for (const std::string& name : images)
-        md << "![" << p.name << " " << name << "](points/" << p.name << "/" << name << ")\n";
-      md << "\n";
+        part << "![" << p.name << " " << name << "](points/" << p.name << "/" << name << ")\n";
+      part << "\n";
+      any = any || !images.empty();
     }
-    md << caption << "\n\n";
+    part << caption << "\n\n";
+    if (any) md << part.str();
   };
   figures_of("Velocity fields (Figure 9)", "speed",
              "The disturbed region (red outline on the slices): particles of the slab faster than 5 % of the tool's "
