@@ -80,7 +80,7 @@ void write_study_report(const Study& s, const std::string& root, const std::vect
      << "| " << s.parameter << " (N/m) | soilbin draft (N) | sd (N) | RE (%) | paper draft (N) | paper RE (%) |\n"
      << "|---|---|---|---|---|---|\n";
   for (const CalibrationRow& r : cal)
-    md << "| " << f("%.3g", r.value) << " | " << f("%.0f", r.draft) << " | " << f("%.0f", r.draft_std) << " | "
+    md << "| " << f("%.4g", r.value) << (r.refined ? " (refined)" : "") << " | " << f("%.0f", r.draft) << " | " << f("%.0f", r.draft_std) << " | "
        << f("%.2f", 100 * r.relative_error) << " | " << (r.paper > 0 ? f("%.0f", r.paper) : "-") << " | "
        << (r.paper > 0 ? f("%.2f", 100 * relative_error(r.paper, s.measured)) : "-") << " |\n";
   md << "\nChosen: **" << s.parameter << " = " << f("%.3g", chosen) << " N/m** (smallest relative error). "

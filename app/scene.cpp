@@ -388,6 +388,8 @@ Study load_study(const std::string& path) {
   s.paper_values = cal.numbers("paper");
   if (!s.paper_values.empty() && s.paper_values.size() != s.values.size())
     Table::fail(*cal.raw("paper"), "[calibration] paper must have one value per sweep value", "or none");
+  s.refine = static_cast<int>(cal.integer("refine", 0, 0, 20));
+  s.refine_tolerance = cal.number("refine_tolerance", 0.01, 1e-6, 1.0);
   cal.finish();
   Table points = top.table("points");
   for (const std::string& name : points.keys()) {

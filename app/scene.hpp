@@ -86,6 +86,8 @@ struct Study {
   std::vector<double> values;            // the sweep
   double measured = 0.0;                 // measured draft of the calibration tool, N
   std::vector<double> paper_values;      // the paper's simulated drafts of the sweep (optional)
+  int refine = 0;                        // extra passes of a bracketing root search after the sweep
+  double refine_tolerance = 0.01;        // stop when |draft - measured| / measured is below this
   std::vector<StudyPoint> points;
 };
 

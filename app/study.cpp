@@ -3,6 +3,8 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
+#include <functional>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -57,6 +59,65 @@ PassResult run_or_read(const Scene& scene, const std::string& dir, const StudyOp
 
 }  // namespace
 
+// After the sweep: a bracketing root search on draft(value) - measured between the two
+// neighbouring sweep values that straddle the measurement (Illinois regula falsi, which
+// keeps the bracket and does not stall on one side). Each step is one more pass, appended
+// to `rows` (marked refined). Draft is noisy, so the search stops at the tolerance or the
+// step budget, whichever comes first; without a bracket it does nothing.
+void refine_calibration(const Study& s, const StudyOptions& o, const Scene& base, const std::string& root,
+                        std::vector<CalibrationRow>& rows) {
+  if (s.refine <= 0 || rows.size() < 2) return;
+  std::vector<CalibrationRow> sorted = rows;
+  std::sort(sorted.begin(), sorted.end(), [](const CalibrationRow& a, const CalibrationRow& b) { return a.value < b.value; });
+  int bracket = -1;
+  for (std::size_t k = 0; k + 1 < sorted.size(); ++k)
+    if ((sorted[k].draft - s.measured) * (sorted[k + 1].draft - s.measured) <= 0) {
+      bracket = static_cast<int>(k);
+      break;
+    }
+  if (bracket < 0) {
+    if (!o.quiet) std::fprintf(stderr, "== refinement: no two neighbouring sweep values straddle the measured draft\n");
+    return;
+  }
+  const double a = sorted[bracket].value, fa = sorted[bracket].draft - s.measured;
+  const double b = sorted[bracket + 1].value, fb = sorted[bracket + 1].draft - s.measured;
+  int step = 0;
+  auto residual = [&](double v) {
+    // Array jobs run the sweep only; collecting reads the refinement steps a whole run made.
+    if (o.collect && !fs::exists(fs::path(case_dir(root, s, v)) / "summary.json"))
+      throw std::out_of_range("not run");
+    const PassResult r = run_or_read(with_parameter(base, s.parameter, v), case_dir(root, s, v), o,
+                                     "refinement " + std::to_string(++step) + ": " + s.parameter + " = " + fmt("%g", v));
+    rows.push_back({v, r.draft_mean, r.draft_std, relative_error(r.draft_mean, s.measured), 0.0, true});
+    return r.draft_mean - s.measured;
+  };
+  try {
+    illinois_search(residual, a, fa, b, fb, s.refine, s.refine_tolerance * s.measured);
+  } catch (const std::out_of_range&) {
+  }
+}
+
+std::vector<std::array<double, 2>> illinois_search(const std::function<double(double)>& f, double a, double fa,
+                                                   double b, double fb, int steps, double tolerance) {
+  std::vector<std::array<double, 2>> evaluated;
+  if (std::min(std::abs(fa), std::abs(fb)) <= tolerance) return evaluated;
+  for (int k = 0; k < steps; ++k) {
+    const double v = fa == fb ? 0.5 * (a + b) : (a * fb - b * fa) / (fb - fa);
+    const double fv = f(v);
+    evaluated.push_back({v, fv});
+    if (fv * fb < 0) {
+      a = b;
+      fa = fb;
+    } else {
+      fa *= 0.5;  // Illinois: the end kept twice has its weight halved, so it cannot stall
+    }
+    b = v;
+    fb = fv;
+    if (std::abs(fv) <= tolerance) break;
+  }
+  return evaluated;
+}
+
 double relative_error(double simulated, double measured) { return std::abs(simulated - measured) / measured; }
 
 double chosen_value(const std::vector<CalibrationRow>& rows) {
@@ -77,14 +138,16 @@ std::vector<CalibrationRow> calibrate(const Study& s, const StudyOptions& o) {
     const PassResult r = run_or_read(with_parameter(base, s.parameter, v), case_dir(root, s, v), o,
                                      "calibration case " + std::to_string(k) + ": " + s.parameter + " = " + fmt("%g", v));
     rows.push_back({v, r.draft_mean, r.draft_std, relative_error(r.draft_mean, s.measured),
-                    k < s.paper_values.size() ? s.paper_values[k] : 0.0});
+                    k < s.paper_values.size() ? s.paper_values[k] : 0.0, false});
   }
   if (o.case_index >= 0) return {};
+  refine_calibration(s, o, base, root, rows);
   // calibration.csv and its plot.
   std::ostringstream csv;
-  csv << s.parameter << ",draft_N,draft_std_N,relative_error,paper_draft_N\n";
+  csv << s.parameter << ",draft_N,draft_std_N,relative_error,paper_draft_N,refined\n";
   for (const CalibrationRow& r : rows)
-    csv << r.value << ',' << r.draft << ',' << r.draft_std << ',' << r.relative_error << ',' << r.paper << '\n';
+    csv << r.value << ',' << r.draft << ',' << r.draft_std << ',' << r.relative_error << ',' << r.paper << ','
+        << (r.refined ? 1 : 0) << '\n';
   fs::create_directories(root);
   write_file_atomically((fs::path(root) / "calibration.csv").string(), csv.str());
   Plot plot;

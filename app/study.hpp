@@ -1,6 +1,8 @@
 #pragma once
 // The paper's procedure: sweep a soil parameter on the calibration tool against its measured
 // draft, choose the value with the smallest relative error, then predict the other tools.
+#include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,6 +23,7 @@ struct StudyOptions {
 
 struct CalibrationRow {
   double value, draft, draft_std, relative_error, paper;
+  bool refined = false;  // a step of the root search after the sweep
 };
 
 // Relative error |simulated - measured| / measured.
@@ -28,6 +31,12 @@ double relative_error(double simulated, double measured);
 
 // Runs (or collects) the calibration; returns its rows (empty when a single case ran).
 std::vector<CalibrationRow> calibrate(const Study& study, const StudyOptions& options);
+
+// Illinois regula falsi for a root of f in [a, b], f(a) = fa and f(b) = fb of opposite signs:
+// at most `steps` evaluations, stopping once |f| <= tolerance. Returns the points evaluated
+// (value, f) in order. The calibration's refinement (f: draft - measured, one pass each).
+std::vector<std::array<double, 2>> illinois_search(const std::function<double(double)>& f, double a, double fa,
+                                                   double b, double fb, int steps, double tolerance);
 
 // The sweep value with the smallest relative error.
 double chosen_value(const std::vector<CalibrationRow>& rows);

@@ -12,6 +12,7 @@
 
 #include "app/bed_cache.hpp"
 #include "app/scene_tool.hpp"
+#include "bench/carve_tool.hpp"
 #include "sim/checkpoint.hpp"
 #include "sim/hash.hpp"
 #include "sim/measure.hpp"
@@ -44,22 +45,7 @@ int main(int argc, char** argv) {
     }
     Data d = load_checkpoint(file);
     PreparedTool tool = prepare_tool(scene);
-    tool.model.start.x() = 0.5 * scene.bed.bin.length;  // tip at mid-bin
-    // Carve the tool's place out of the bed.
-    const ToolGeometry& geo = *tool.model.geometry;
-    std::vector<unsigned char> doomed(d.particles.size(), 0);
-    std::vector<MeshContact> contacts;
-    std::vector<Index> scratch;
-    for (std::size_t k = 0; k < d.particles.size(); ++k) {
-      const Vec3 c = d.particles.position[k] - tool.model.start;
-      const double r = d.particles.radius[k];
-      if ((c.array() < (geo.lo.array() - r)).any() || (c.array() > (geo.hi.array() + r)).any()) continue;
-      sphere_mesh_contacts(geo.topology, geo.index, c, r, contacts, scratch);
-      doomed[k] = !contacts.empty() || geo.topology.mesh.contains(c);
-    }
-    std::size_t removed = 0;
-    for (unsigned char x : doomed) removed += x;
-    remove_particles(d, doomed);
+    const std::size_t removed = bench::carve_tool(d, tool, 0.5 * scene.bed.bin.length);  // tip at mid-bin
     model.tools.push_back(tool.model);
     if (skin > 0) {
       model.neighbor_skin = skin * scene.bed.diameter;

@@ -35,4 +35,11 @@ target_compile_definitions(soilbin_tests PRIVATE SOILBIN_TEST_DATA="${CMAKE_CURR
                                                  SOILBIN_EXE="$<TARGET_FILE:soilbin>")
 add_dependencies(soilbin_tests soilbin)
 include(GoogleTest)
-gtest_discover_tests(soilbin_tests DISCOVERY_TIMEOUT 60)
+if(SOILBIN_SANITIZE)
+  # Sanitized runs are slower; leaks of the GL driver and font stack are not ours.
+  gtest_discover_tests(soilbin_tests DISCOVERY_TIMEOUT 120
+    PROPERTIES TIMEOUT 1200
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer-suppressions.txt:print_suppressions=0;UBSAN_OPTIONS=print_stacktrace=1")
+else()
+  gtest_discover_tests(soilbin_tests DISCOVERY_TIMEOUT 60)
+endif()

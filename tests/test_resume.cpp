@@ -94,6 +94,21 @@ TEST(Resume, KilledRunResumesToTheSameBytes) {
   EXPECT_FALSE(fs::exists(cut / "pass.sbck")) << "a finished run removes its checkpoint";
   // Nothing left to resume now.
   EXPECT_NE(wait_for(spawn({exe, "run", scene.string(), "--quiet", "--resume", "--out", cut.string()})), 0);
+  // The pass left a snapshot at mid-bin; `soilbin render` draws it in every view.
+  fs::path snapshot;
+  for (const auto& e : fs::directory_iterator(cut))
+    if (e.path().extension() == ".sbsn") snapshot = e.path();
+  ASSERT_FALSE(snapshot.empty()) << "no snapshot in " << cut;
+  for (const std::string view : {"side", "front", "3d"}) {
+    const fs::path png = root / ("render_" + view + ".png");
+    EXPECT_EQ(wait_for(spawn({exe, "render", snapshot.string(), "--view", view, "--field", "force", "--size", "800x450",
+                              "--out", png.string()})), 0) << view;
+    EXPECT_GT(fs::exists(png) ? fs::file_size(png) : 0u, 10000u) << view;
+  }
+  // A damaged snapshot is refused (and nothing is drawn).
+  std::ofstream(root / "bad.sbsn") << "not a snapshot";
+  EXPECT_NE(wait_for(spawn({exe, "render", (root / "bad.sbsn").string(), "--out", (root / "bad.png").string()})), 0);
+  EXPECT_FALSE(fs::exists(root / "bad.png"));
   // A second run into a finished run's folder is refused, and leaves it as it was.
   const std::string cut_summary = slurp(cut / "summary.json");
   EXPECT_NE(wait_for(spawn({exe, "run", scene.string(), "--quiet", "--out", cut.string()})), 0);

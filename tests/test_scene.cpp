@@ -1,6 +1,8 @@
 // Scene and study files: every mistake is one clear error naming the file, the line and the key.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -80,6 +82,24 @@ TEST(Study, ChoosesTheSmallestRelativeError) {
                                             {1.1e4, 2100, 0, relative_error(2100, 2021), 0}};
   EXPECT_DOUBLE_EQ(chosen_value(rows), 1e4);
   EXPECT_NEAR(relative_error(2063, 2021), 0.0208, 1e-4);  // the paper's Table 3, Kn = 1.1e4
+}
+
+TEST(Study, RefinementFindsTheRootInsideTheBracket) {
+  // A draft curve like the calibration's, rising with stiffness: the root of v^2 - 2 on [1, 2].
+  int calls = 0;
+  const auto f = [&](double v) { ++calls; return v * v - 2.0; };
+  const auto steps = illinois_search(f, 1.0, -1.0, 2.0, 2.0, 20, 1e-10);
+  ASSERT_FALSE(steps.empty());
+  EXPECT_NEAR(steps.back()[0], std::sqrt(2.0), 1e-9);
+  EXPECT_LT(calls, 12) << "Illinois converges superlinearly";
+  for (const auto& s : steps) EXPECT_TRUE(s[0] > 1.0 && s[0] < 2.0) << "left the bracket at " << s[0];
+  // A step budget is honoured, and an end already within tolerance costs nothing.
+  EXPECT_EQ(illinois_search(f, 1.0, -1.0, 2.0, 2.0, 2, 1e-10).size(), 2u);
+  EXPECT_TRUE(illinois_search(f, 1.0, -1.0, 1.5, 0.25, 5, 0.3).empty());
+  // Plain regula falsi stalls on a convex curve (one end never moves); Illinois does not.
+  const auto g = [](double v) { return std::exp(10.0 * v) - 2.0; };
+  const auto h = illinois_search(g, 0.0, -1.0, 1.0, std::exp(10.0) - 2.0, 40, 1e-9);
+  EXPECT_NEAR(h.back()[0], std::log(2.0) / 10.0, 1e-9);
 }
 
 TEST(Study, PointWithoutMeasurementIsRefused) {

@@ -1,0 +1,181 @@
+// soilbin's half of the side-by-side benchmark with LIGGGHTS (bench/peer/run.sh). Both codes
+// start from the same state: the scene's settled bed (unbonded for the peer scene) with the
+// scene's tool carved in at mid-bin, moving at its speed.
+//
+//   bench_peer export SCENE.toml DIR    writes DIR/bed.data (LIGGGHTS read_data), DIR/tool.stl,
+//                                        DIR/in.peer (the LIGGGHTS input) and DIR/peer.json
+//   bench_peer run SCENE.toml [--warmup W] [--steps N] [--threads T]
+//                                        times N steps after W, prints one JSON line
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "app/bed_cache.hpp"
+#include "app/scene_tool.hpp"
+#include "bench/carve_tool.hpp"
+#include "geometry/stl.hpp"
+#include "sim/checkpoint.hpp"
+#include "sim/timestep.hpp"
+
+using namespace soilbin;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Start {
+  Scene scene;
+  Model model;
+  Data data;
+  PreparedTool tool;
+  std::size_t carved = 0;
+};
+
+Start start_state(const std::string& scene_file) {
+  Start s{load_scene(scene_file), {}, {}, {}, 0};
+  s.model = s.scene.model;
+  s.data = obtain_bed(s.scene, s.model, false, true).data;
+  s.tool = prepare_tool(s.scene);
+  s.carved = bench::carve_tool(s.data, s.tool, 0.5 * s.scene.bed.bin.length);
+  s.model.tools.push_back(s.tool.model);
+  choose_time_step(s.model, s.data, s.scene.bed.dt_factor, s.scene.dt_requested);
+  s.data.time = 0.0;
+  s.data.step = 0;
+  return s;
+}
+
+// The same contact law in LIGGGHTS' terms (hooke/stiffness, damping relative to the
+// effective mass): soilbin's per-particle stiffnesses act in series; its dashpots are
+// 2 beta sqrt(m k), on the reduced mass for the normal and on the tangential mode's mass
+// (rotation included: m/7 for two equal spheres, m/3.5 against a wall) for the shear.
+void write_liggghts(const Start& s, const fs::path& dir) {
+  const Particles& p = s.data.particles;
+  const double kn = p.kn[0], ks = p.ks[0], beta = s.model.damping.viscous;
+  const double m = 1.0 / p.inv_mass[0];
+  const double kn_pp = in_series(kn, kn), ks_pp = in_series(ks, ks);
+  const double kn_pw = in_series(kn, s.scene.tool.kn), ks_pw = in_series(ks, s.scene.tool.ks);
+  const double gn_pp = 2 * beta * std::sqrt(kn_pp * m / 2) / (m / 2), gt_pp = 2 * beta * std::sqrt(ks_pp * m / 7) / (m / 2);
+  const double gn_pw = 2 * beta * std::sqrt(kn_pw * m) / m, gt_pw = 2 * beta * std::sqrt(ks_pw * m / 3.5) / m;
+  const double mu = p.friction[0];
+  const double L = s.scene.bed.bin.length, W = s.scene.bed.bin.width;
+  std::ofstream data(dir / "bed.data");
+  data.precision(17);
+  data << "soilbin peer bed: " << p.size() << " spheres\n\n" << p.size() << " atoms\n2 atom types\n\n"
+       << -0.8 << " " << L + 0.1 << " xlo xhi\n" << -0.5 * W - 0.05 << " " << 0.5 * W + 0.05 << " ylo yhi\n"
+       << -0.05 << " " << 1.3 << " zlo zhi\n\nAtoms\n\n";
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const double r = p.radius[k];
+    const double density = 1.0 / p.inv_mass[k] / (4.0 / 3.0 * M_PI * r * r * r);
+    data << k + 1 << " 1 " << 2 * r << " " << density << " " << p.position[k].x() << " " << p.position[k].y() << " "
+         << p.position[k].z() << "\n";
+  }
+  TriangleMesh placed = s.tool.mesh;
+  placed.transform(Eigen::Matrix3d::Identity(), s.tool.model.start);
+  write_stl((dir / "tool.stl").string(), placed, false);
+  auto pair = [](double a, double b) {
+    char t[160];
+    std::snprintf(t, sizeof t, "%.9g %.9g %.9g %.9g", a, b, b, b);  // types: 1 soil, 2 walls and tool
+    return std::string(t);
+  };
+  const std::string wall = "wall/gran model hooke/stiffness tangential history primitive type 2";
+  std::ofstream in(dir / "in.peer");
+  in << "# The soilbin peer scene for LIGGGHTS (written by bench_peer export).\n"
+     << "atom_style granular\natom_modify map array\nboundary f f f\nnewton off\ncommunicate single vel yes\n"
+     << "units si\nprocessors * * 1\nread_data bed.data\n"
+     << "neighbor " << s.model.neighbor_skin << " bin\nneigh_modify delay 0\n"
+     << "fix m1 all property/global kn peratomtypepair 2 " << pair(kn_pp, kn_pw) << "\n"
+     << "fix m2 all property/global kt peratomtypepair 2 " << pair(ks_pp, ks_pw) << "\n"
+     << "fix m3 all property/global gamman peratomtypepair 2 " << pair(gn_pp, gn_pw) << "\n"
+     << "fix m4 all property/global gammat peratomtypepair 2 " << pair(gt_pp, gt_pw) << "\n"
+     << "fix m5 all property/global coefficientFriction peratomtypepair 2 " << pair(mu, s.scene.tool.friction) << "\n"
+     << "pair_style gran model hooke/stiffness tangential history\npair_coeff * *\n"
+     << "timestep " << s.model.dt << "\n"
+     << "fix gravity all gravity 9.81 vector 0.0 0.0 -1.0\n"
+     << "fix floor all " << wall << " zplane 0.0\n"
+     << "fix back all " << wall << " xplane 0.0\n"
+     << "fix front all " << wall << " xplane " << L << "\n"
+     << "fix left all " << wall << " yplane " << -0.5 * W << "\n"
+     << "fix right all " << wall << " yplane " << 0.5 * W << "\n"
+     << "fix tool all mesh/surface/stress file tool.stl type 2\n"
+     << "fix toolwall all wall/gran model hooke/stiffness tangential history mesh n_meshes 1 meshes tool\n"
+     << "fix movetool all move/mesh mesh tool linear " << s.scene.tool.speed << " 0.0 0.0\n"
+     << "fix integrate all nve/sphere\n"
+     << "thermo_style custom step atoms f_tool[1] f_tool[2] f_tool[3]\nthermo 10\nthermo_modify lost ignore norm no\n"
+     << "run ${warmup}\nrun ${steps}\n";
+  nlohmann::ordered_json j;
+  j["scene"] = s.scene.file;
+  j["particles"] = p.size();
+  j["carved"] = s.carved;
+  j["dt"] = s.model.dt;
+  j["kn_pair"] = kn_pp;
+  j["kn_wall"] = kn_pw;
+  j["gamman_pair"] = gn_pp;
+  j["gammat_pair"] = gt_pp;
+  j["friction"] = mu;
+  j["local_damping"] = s.model.damping.local;
+  j["bonds"] = s.data.bonds.size();
+  std::ofstream(dir / "peer.json") << j.dump(2) << "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: bench_peer export SCENE DIR | bench_peer run SCENE [--warmup W] [--steps N] [--threads T]\n");
+    return 2;
+  }
+  const std::string verb = argv[1], scene_file = argv[2];
+  try {
+    if (verb == "export") {
+      if (argc < 4) throw std::invalid_argument("export needs a folder");
+      fs::create_directories(argv[3]);
+      const Start s = start_state(scene_file);
+      if (s.model.damping.local != 0.0)
+        std::fprintf(stderr, "bench_peer: warning: the scene has local damping %.2f, which LIGGGHTS lacks\n",
+                     s.model.damping.local);
+      write_liggghts(s, argv[3]);
+      std::printf("%zu particles (%zu carved out for the tool), dt %.3g s, into %s\n", s.data.particles.size(),
+                  s.carved, s.model.dt, argv[3]);
+      return 0;
+    }
+    if (verb != "run") throw std::invalid_argument("unknown verb '" + verb + "' (export or run)");
+    long warmup = 0, steps = 1000;
+    int threads = 1;
+    for (int a = 3; a + 1 < argc; a += 2) {
+      const std::string key = argv[a];
+      if (key == "--warmup") warmup = std::atol(argv[a + 1]);
+      else if (key == "--steps") steps = std::atol(argv[a + 1]);
+      else if (key == "--threads") threads = std::atoi(argv[a + 1]);
+      else throw std::invalid_argument("unknown option " + key);
+    }
+    omp_set_num_threads(threads);
+    Start s = start_state(scene_file);
+    run_steps(s.model, s.data, static_cast<std::uint64_t>(warmup));
+    double draft = 0.0;
+    const double t0 = omp_get_wtime();
+    for (long k = 0; k < steps; ++k) {
+      step(s.model, s.data);
+      if ((k + 1) % 10 == 0) draft += -s.data.tools[0].force.x();
+    }
+    const double seconds = omp_get_wtime() - t0;
+    nlohmann::ordered_json j;
+    j["code"] = "soilbin";
+    j["threads"] = threads;
+    j["particles"] = s.data.particles.size();
+    j["steps"] = steps;
+    j["seconds"] = seconds;
+    j["particle_steps_per_s"] = s.data.particles.size() * static_cast<double>(steps) / seconds;
+    j["draft_mean"] = draft / static_cast<double>(steps / 10);
+    j["list_builds"] = s.data.list_builds;
+    std::printf("%s\n", j.dump().c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_peer: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,64 @@
+#!/bin/sh
+# soilbin against LIGGGHTS on the same scene (bench/peer/peer.toml: the paper's bin of 20 mm
+# spheres, unbonded, T1 carved in at mid-bin and moving at 0.8 m/s, Hooke contact with the
+# stiffness set directly, friction 0.5, the same dt), at 1 and 2 threads / MPI ranks, in turn
+# A B A B. Prints particle-steps/s of each, the ratios, and both codes' mean draft.
+# Run from anywhere as root (installs Debian's liggghts and openmpi when missing):
+#
+#   bench/peer/run.sh [WARMUP_STEPS] [TIMED_STEPS] [ROUNDS]     (default 500 1000 2)
+#
+# Needs build/ (cmake -S . -B build && cmake --build build -j2). The peer bed is built and
+# cached by soilbin on the first call (a few minutes).
+set -eu
+cd "$(dirname "$0")/../.."
+warmup="${1:-500}"
+steps="${2:-1000}"
+rounds="${3:-2}"
+scene="${PEER_SCENE:-bench/peer/peer.toml}"
+if ! command -v liggghts > /dev/null || ! command -v mpirun > /dev/null; then
+  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends liggghts openmpi-bin
+fi
+work=output/peer
+mkdir -p "$work"
+./build/bench/bench_peer export "$scene" "$work"
+results="$work/results.jsonl"
+: > "$results"
+
+liggghts_once() {  # ranks
+  log="$work/liggghts-$1.log"
+  (cd "$work" && mpirun --allow-run-as-root --oversubscribe -np "$1" liggghts -in in.peer \
+      -var warmup "$warmup" -var steps "$steps" -echo none -log none > "$(basename "$log")" 2>&1) || {
+    echo "LIGGGHTS failed; see $log" >&2; tail -20 "$log" >&2; exit 1; }
+  # The second run's loop time, and the mean of -f_tool[1] over its thermo lines.
+  awk -v ranks="$1" -v steps="$steps" '
+    /^Step/ { run++; next }
+    /^Loop time of/ { loop[run] = $4; atoms = $(NF-1) ; next }
+    run == 2 && $1 ~ /^[0-9]+$/ && NF >= 5 { sum += -$3; n++; atoms_now = $2 }
+    END { printf "{\"code\":\"liggghts\",\"threads\":%d,\"particles\":%d,\"steps\":%d,\"seconds\":%.6g,\"particle_steps_per_s\":%.6g,\"draft_mean\":%.6g}\n",
+                 ranks, atoms_now, steps, loop[2], atoms_now * steps / loop[2], (n ? sum / n : 0) }' "$log"
+}
+
+for round in $(seq "$rounds"); do
+  for t in 1 2; do
+    ./build/bench/bench_peer run "$scene" --warmup "$warmup" --steps "$steps" --threads "$t" | tee -a "$results"
+    liggghts_once "$t" | tee -a "$results"
+  done
+done
+
+python3 - "$results" <<'PY'
+import json, sys, statistics
+rows = [json.loads(l) for l in open(sys.argv[1]) if l.strip()]
+print("\n%-8s %-8s %14s %14s %12s" % ("code", "threads", "M p-steps/s", "(each round)", "draft (N)"))
+best = {}
+for code in ("soilbin", "liggghts"):
+    for t in (1, 2):
+        rs = [r for r in rows if r["code"] == code and r["threads"] == t]
+        if not rs: continue
+        rates = [r["particle_steps_per_s"] / 1e6 for r in rs]
+        best[(code, t)] = statistics.median(rates)
+        print("%-8s %-8d %14.2f %14s %12.0f" % (code, t, best[(code, t)], " ".join("%.2f" % x for x in rates),
+                                              statistics.mean(r["draft_mean"] for r in rs)))
+for t in (1, 2):
+    if ("soilbin", t) in best and ("liggghts", t) in best:
+        print("soilbin / LIGGGHTS at %d thread(s) / rank(s): %.2f" % (t, best[("soilbin", t)] / best[("liggghts", t)]))
+PY
