@@ -123,6 +123,15 @@ class Table {
     return has(key) ? &v_->as_table().at(key) : nullptr;
   }
 
+  // Fails at the key when it is in the file, else at its table, else naming the file only
+  // (a default that does not fit the rest of the scene).
+  [[noreturn]] void fail_at(const std::string& key, const std::string& what, const std::string& hint,
+                            const std::string& file) const {
+    if (const toml::value* x = raw(key)) fail(*x, what, hint);
+    if (v_) fail(*v_, what + " (key '" + where(key) + "' not given: its default)", hint);
+    throw SceneError("[error] " + file + ": " + what + " (key '" + where(key) + "' not given: its default); " + hint);
+  }
+
   [[noreturn]] static void fail(const toml::value& at, const std::string& what, const std::string& hint) {
     throw SceneError(toml::format_error("[error] " + what, at, hint));
   }
@@ -214,8 +223,8 @@ Scene load_scene(const std::string& path) {
   s.bed.material.friction = particles.number("friction", 0.5, 0.0, 10.0);
   particles.finish();
   if (s.bed.diameter >= std::min({s.bed.bin.length, s.bed.bin.width, s.bed.height}))
-    Table::fail(*top.table("particles").raw("diameter"), "particle diameter does not fit in the bin",
-                "smaller than the bin's length, width and the bed height");
+    particles.fail_at("diameter", "particle diameter does not fit in the bin",
+                      "smaller than the bin's length, width and the bed height", path);
 
   Table bond = top.table("bond");
   s.model.bond.kn = bond.number("kn", 4e5, 0.0, kBig);
@@ -263,7 +272,8 @@ Scene load_scene(const std::string& path) {
     t.to_metres = scale.at(units);
     t.depth = tool.number("depth", t.kind == "arc" ? 0.30 : 0.35, 0.0, 1e3);
     if (t.depth >= s.bed.height)
-      Table::fail(*tool.raw("depth"), "the tool is deeper than the bed", "[bed] height is " + std::to_string(s.bed.height) + " m");
+      tool.fail_at("depth", "the tool is deeper than the bed", "[bed] height is " + std::to_string(s.bed.height) + " m",
+                   path);
     t.speed = tool.number("speed", 0.8, 1e-6, 100.0);
     t.lateral = tool.number("lateral", 0.0, -1e3, 1e3);
     t.start_gap = tool.number("start_gap", 0.05, 0.0, 10.0);
