@@ -101,7 +101,10 @@ nlohmann::ordered_json draw_image(const Snapshot& s, const FigureSpec& spec, con
   j["colour_bar_max"] = info.value_max;
   j["unit"] = info.unit;
   j["particles_drawn"] = info.particles;
-  if (r.field == "force") j["links_drawn"] = info.links;
+  if (r.field == "force") {
+    j["links_drawn"] = info.links;
+    if (spec.bonds) j["broken_bonds_drawn"] = info.broken_bonds;
+  }
   return j;
 }
 

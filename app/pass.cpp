@@ -45,9 +45,9 @@ std::string csv_of(const std::vector<ForceRow>& rows) {
   return o.str();
 }
 
-// Stops the run with the step and the particle when the state is no longer finite, or a
-// particle has gone through the bin's floor or walls (which only an unstable step does).
-void check_state(const Scene& scene, const Data& d, std::uint64_t step) {
+}  // namespace
+
+void check_run_state(const Scene& scene, const Data& d, std::uint64_t step) {
   const Particles& p = d.particles;
   const double half = 0.5 * scene.bed.bin.width, length = scene.bed.bin.length;
   for (std::size_t k = 0; k < p.size(); ++k) {
@@ -67,6 +67,8 @@ void check_state(const Scene& scene, const Data& d, std::uint64_t step) {
     }
   }
 }
+
+namespace {
 
 struct Stats {
   double mean = 0, stdev = 0;
@@ -127,8 +129,9 @@ PassProgress decode(const std::string& blob, const std::string& path) {
 
 // A snapshot of the pass now, saved beside its figures (`soilbin render` redraws it).
 nlohmann::ordered_json write_snapshot(const Scene& scene, const Data& d, const TriangleMesh& tool_now, double tip,
+                                      const std::vector<std::array<Index, 2>>& bonds_at_start,
                                       const std::string& out) {
-  Snapshot snap = take_snapshot(d, tool_now);
+  Snapshot snap = take_snapshot(d, tool_now, &bonds_at_start);
   snap.scene = scene.file;
   snap.time = d.time;
   snap.tip = tip;
@@ -179,6 +182,9 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, Fold
     bed.data.particles.start = bed.data.particles.position;
   }
   Data& d = bed.data;
+  // The bonds as the pass began (the bed's), to show the broken ones in the snapshots.
+  const std::vector<std::array<Index, 2>> bonds_at_start =
+      resume ? bond_ids(obtain_bed(scene, model, false, true).data) : bond_ids(d);
 
   const double speed = scene.tool.speed;
   const double tip0 = tool.model.start.x();
@@ -212,14 +218,22 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, Fold
       std::snprintf(extra, sizeof extra, "tip %.3f m, draft %.0f N", tip, -ts.force.x());
       progress.update("pass", s, total_steps, extra, false, s == total_steps);
     }
-    if (s % 100 == 0) check_state(scene, d, d.step);
+    if (s % 100 == 0) {
+      try {
+        check_run_state(scene, d, d.step);
+      } catch (const std::runtime_error& e) {
+        throw std::runtime_error(std::string(e.what()) + (fs::exists(checkpoint_path)
+                                                              ? "; the last checkpoint, " + checkpoint_path + ", is kept"
+                                                              : ""));
+      }
+    }
     const double tip_now = tool.model.origin_at(d.time).x();
     const double tip_before = tool.model.origin_at(d.time - model.dt).x();
     while (snapshots_done < snapshot_at.size() && tip_now >= snapshot_at[snapshots_done]) {
       if (tip_before < snapshot_at[snapshots_done]) {  // (not a position the pass started beyond)
         TriangleMesh placed = tool.mesh;
         placed.transform(Eigen::Matrix3d::Identity(), tool.model.origin_at(d.time));
-        write_snapshot(scene, d, placed, tip_now, out);
+        write_snapshot(scene, d, placed, tip_now, bonds_at_start, out);
       }
       ++snapshots_done;
     }

@@ -6,6 +6,7 @@
 
 #include "app/output_folder.hpp"
 #include "app/scene.hpp"
+#include "sim/world.hpp"
 
 namespace soilbin {
 
@@ -35,6 +36,11 @@ struct PassResult {
 // from that checkpoint, giving the same bytes as an uninterrupted run.
 PassResult run_pass(const Scene& scene, const std::string& out_dir, bool quiet,
                     FolderPolicy policy = FolderPolicy::refuse);
+
+// Stops a run (throws, naming the step, the particle and the likely cause) when the state is
+// no longer finite or a particle has gone through the bin's floor or walls, which only an
+// unstable step does. The pass calls it every 100 steps; its last checkpoint stays on disk.
+void check_run_state(const Scene& scene, const Data& data, std::uint64_t step);
 
 // Reads a finished pass back from `out_dir` (summary.json and force.csv); throws naming the
 // file if it is missing or damaged.

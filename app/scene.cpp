@@ -158,11 +158,55 @@ class Table {
 
 constexpr double kBig = std::numeric_limits<double>::max();
 
+// The offset of the first byte that breaks UTF-8 (RFC 3629: no overlong forms, no
+// surrogates, nothing above U+10FFFF), or npos.
+std::size_t first_invalid_utf8(const std::string& s) {
+  const auto* b = reinterpret_cast<const unsigned char*>(s.data());
+  const std::size_t n = s.size();
+  for (std::size_t k = 0; k < n;) {
+    const unsigned char c = b[k];
+    std::size_t len;
+    unsigned lo = 0x80, hi = 0xBF;  // allowed range of the second byte
+    if (c < 0x80) len = 1;
+    else if (c >= 0xC2 && c <= 0xDF) len = 2;
+    else if (c >= 0xE0 && c <= 0xEF) {
+      len = 3;
+      if (c == 0xE0) lo = 0xA0;
+      if (c == 0xED) hi = 0x9F;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      len = 4;
+      if (c == 0xF0) lo = 0x90;
+      if (c == 0xF4) hi = 0x8F;
+    } else {
+      return k;
+    }
+    if (k + len > n) return k;
+    for (std::size_t m = 1; m < len; ++m) {
+      const unsigned char x = b[k + m];
+      if (m == 1 ? (x < lo || x > hi) : (x < 0x80 || x > 0xBF)) return k;
+    }
+    k += len;
+  }
+  return std::string::npos;
+}
+
 // Parses a TOML file; `what` ("scene", "study") names it in the errors.
 toml::value parse_file(const std::string& path, const char* what) {
   {
     std::ifstream probe(path);
     if (!probe) throw SceneError(std::string("[error] ") + what + " " + path + ": cannot open the file");
+  }
+  // TOML files are UTF-8. toml11 3.7 reads past its buffer on some invalid sequences
+  // (found by fuzz_scene), so the bytes are checked here first.
+  {
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::size_t bad = first_invalid_utf8(bytes);
+    if (bad != std::string::npos) {
+      const auto line = 1 + std::count(bytes.begin(), bytes.begin() + static_cast<std::ptrdiff_t>(bad), '\n');
+      throw SceneError(std::string("[error] ") + what + " " + path + ": line " + std::to_string(line) +
+                       " is not valid UTF-8 (byte " + std::to_string(bad) + "); TOML files must be UTF-8");
+    }
   }
   try {
     return toml::parse(path);

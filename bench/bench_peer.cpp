@@ -63,10 +63,12 @@ void write_liggghts(const Start& s, const fs::path& dir) {
   const double gn_pw = 2 * beta * std::sqrt(kn_pw * m) / m, gt_pw = 2 * beta * std::sqrt(ks_pw * m / 3.5) / m;
   const double mu = p.friction[0];
   const double L = s.scene.bed.bin.length, W = s.scene.bed.bin.width;
+  // The box hugs the bin (the tool starts at mid-bin and stays inside it), so that LIGGGHTS'
+  // domain decomposition splits the particles evenly between ranks.
   std::ofstream data(dir / "bed.data");
   data.precision(17);
   data << "soilbin peer bed: " << p.size() << " spheres\n\n" << p.size() << " atoms\n2 atom types\n\n"
-       << -0.8 << " " << L + 0.1 << " xlo xhi\n" << -0.5 * W - 0.05 << " " << 0.5 * W + 0.05 << " ylo yhi\n"
+       << -0.05 << " " << L + 0.05 << " xlo xhi\n" << -0.5 * W - 0.05 << " " << 0.5 * W + 0.05 << " ylo yhi\n"
        << -0.05 << " " << 1.3 << " zlo zhi\n\nAtoms\n\n";
   for (std::size_t k = 0; k < p.size(); ++k) {
     const double r = p.radius[k];
@@ -76,7 +78,22 @@ void write_liggghts(const Start& s, const fs::path& dir) {
   }
   TriangleMesh placed = s.tool.mesh;
   placed.transform(Eigen::Matrix3d::Identity(), s.tool.model.start);
-  write_stl((dir / "tool.stl").string(), placed, false);
+  // LIGGGHTS refuses triangles with an angle under 0.057 degrees; the corefined union leaves a
+  // few such slivers (zero area for a 20 mm sphere), which its copy of the mesh goes without.
+  TriangleMesh for_liggghts = placed;
+  for_liggghts.faces.clear();
+  std::size_t slivers = 0;
+  for (std::size_t f = 0; f < placed.faces.size(); ++f) {
+    double smallest = 180.0;
+    for (int c = 0; c < 3; ++c) {
+      const Vec3 e1 = placed.corner(f, (c + 1) % 3) - placed.corner(f, c);
+      const Vec3 e2 = placed.corner(f, (c + 2) % 3) - placed.corner(f, c);
+      smallest = std::min(smallest, std::atan2(e1.cross(e2).norm(), e1.dot(e2)) * 180.0 / M_PI);
+    }
+    if (smallest < 0.1) ++slivers;
+    else for_liggghts.faces.push_back(placed.faces[f]);
+  }
+  write_stl((dir / "tool.stl").string(), for_liggghts, false);
   auto pair = [](double a, double b) {
     char t[160];
     std::snprintf(t, sizeof t, "%.9g %.9g %.9g %.9g", a, b, b, b);  // types: 1 soil, 2 walls and tool
@@ -101,7 +118,8 @@ void write_liggghts(const Start& s, const fs::path& dir) {
      << "fix front all " << wall << " xplane " << L << "\n"
      << "fix left all " << wall << " yplane " << -0.5 * W << "\n"
      << "fix right all " << wall << " yplane " << 0.5 * W << "\n"
-     << "fix tool all mesh/surface/stress file tool.stl type 2\n"
+     // Our tools have long thin triangles (swept shank, slivers of the union): accepted as they are.
+     << "fix tool all mesh/surface/stress file tool.stl type 2 curvature_tolerant yes\n"
      << "fix toolwall all wall/gran model hooke/stiffness tangential history mesh n_meshes 1 meshes tool\n"
      << "fix movetool all move/mesh mesh tool linear " << s.scene.tool.speed << " 0.0 0.0\n"
      << "fix integrate all nve/sphere\n"
@@ -119,6 +137,8 @@ void write_liggghts(const Start& s, const fs::path& dir) {
   j["friction"] = mu;
   j["local_damping"] = s.model.damping.local;
   j["bonds"] = s.data.bonds.size();
+  j["tool_triangles"] = placed.faces.size();
+  j["slivers_left_out_for_liggghts"] = slivers;
   std::ofstream(dir / "peer.json") << j.dump(2) << "\n";
 }
 

@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
     d.time = 0.0;
     run_steps(model, d, 20);
     StageTimes times;
+    const std::uint64_t builds_before = d.list_builds;
     const double t0 = omp_get_wtime();
     std::size_t tool_contacts = 0;
     for (long s = 0; s < steps; ++s) {
@@ -65,9 +66,9 @@ int main(int argc, char** argv) {
     const double seconds = omp_get_wtime() - t0;
     const double all = times.total();
     std::printf("%s in the paper bed: %zu particles (%zu carved out), %d thread(s), %ld steps, skin %.1f mm, "
-                "%llu list builds\n",
+                "%llu list builds while timed\n",
                 scene.tool.kind.c_str(), d.particles.size(), removed, threads, steps, 1000 * model.neighbor_skin,
-                static_cast<unsigned long long>(d.list_builds));
+                static_cast<unsigned long long>(d.list_builds - builds_before));
     std::printf("%.2f M particle-steps/s; %.0f tool contacts per step; tool force x %.1f N\n",
                 d.particles.size() * steps / seconds / 1e6, static_cast<double>(tool_contacts) / steps,
                 d.tools[0].force.x());
@@ -76,6 +77,11 @@ int main(int argc, char** argv) {
                 100 * times.tools / all, 100 * times.pairs / all, 100 * times.gather / all,
                 100 * times.integrate / all, 100 * times.neighbors / all, 100 * times.pack / all,
                 100 * times.walls / all);
+    std::printf("list rebuilds (%llu): reorder %.1f%%, grid and candidates %.1f%%, history and bonds %.1f%%, "
+                "incidence %.1f%%, contact laws %.1f%%, walls and copies %.1f%% of all step time\n",
+                static_cast<unsigned long long>(times.rebuilds), 100 * times.reorder / all,
+                100 * times.candidates / all, 100 * times.history / all, 100 * times.incidence / all,
+                100 * times.laws / all, 100 * times.wall_lists / all);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_tool: %s\n", e.what());
     return 1;

@@ -44,7 +44,8 @@ Vec2 Camera::pixel(const Vec3& p) const {
   return Vec2(0.5 * (x + 1.0) * width, 0.5 * (1.0 - y) * height);
 }
 
-Camera slice_camera(const std::string& view, const Vec3& lo, const Vec3& hi, int width, int height) {
+Camera slice_camera(const std::string& view, const Vec3& lo, const Vec3& hi, int width, int height,
+                    double clip_from) {
   Eigen::Matrix3d axes;  // rows: right, up, towards the viewer
   if (view == "side") axes << 1, 0, 0, 0, 0, 1, 0, -1, 0;
   else if (view == "front") axes << 0, 1, 0, 0, 0, 1, 1, 0, 0;
@@ -65,7 +66,10 @@ Camera slice_camera(const std::string& view, const Vec3& lo, const Vec3& hi, int
   c.view = Eigen::Matrix4d::Identity();
   c.view.block<3, 3>(0, 0) = axes;
   c.view(2, 3) = -w_eye;
-  c.projection = orthographic(c.u0, c.u1, c.v0, c.v1, 0.5, w_eye - mn.z() + 1.0);
+  // The view's depth coordinate w of the clipping plane: -y (side) or x (front).
+  double near_plane = 0.5;
+  if (std::isfinite(clip_from)) near_plane = std::max(1e-6, w_eye - (view == "side" ? -clip_from : clip_from));
+  c.projection = orthographic(c.u0, c.u1, c.v0, c.v1, near_plane, w_eye - mn.z() + 1.0);
   return c;
 }
 

@@ -4,6 +4,7 @@
 // target. Both give the matrices the GL canvas draws with and the pixel of any point, so
 // that cairo overlays land where GL drew.
 #include <Eigen/Dense>
+#include <limits>
 #include <string>
 
 #include "sim/vec.hpp"
@@ -25,8 +26,11 @@ struct Camera {
 
 // "side": looking along +y (x to the right, z up); "front": looking along -x (y to the
 // right, z up). Frames the box [lo, hi] (bed coordinates) in width x height pixels, centred,
-// metres square. Throws std::invalid_argument for another view.
-Camera slice_camera(const std::string& view, const Vec3& lo, const Vec3& hi, int width, int height);
+// metres square. With a finite `clip_from`, nothing nearer the viewer than that coordinate
+// along the view (y for side, x for front) is drawn: a slab's front face cuts the tool open
+// instead of letting it hide the slab. Throws std::invalid_argument for another view.
+Camera slice_camera(const std::string& view, const Vec3& lo, const Vec3& hi, int width, int height,
+                    double clip_from = std::numeric_limits<double>::quiet_NaN());
 
 // Looking from `eye` at `target`, z up, vertical field of view in degrees.
 Camera perspective_camera(const Vec3& eye, const Vec3& target, double fov_degrees, int width, int height,

@@ -16,6 +16,7 @@ namespace {
 
 constexpr std::array<float, 3> kToolColour = {0.62f, 0.64f, 0.68f};
 constexpr std::array<double, 3> kToolContactColour = {0.80, 0.10, 0.65};
+constexpr std::array<double, 3> kBrokenColour = {0.90, 0.20, 0.05};
 
 // The q-quantile of the values (0 for none): a colour bar's top that one outlier cannot squash.
 double quantile(std::vector<double> v, double q) {
@@ -89,20 +90,21 @@ FieldImage render_field(const Snapshot& s, const FieldRequest& q, const std::str
   const double d = s.diameter > 0 ? s.diameter : 0.02;
   const Vec3 lo(s.bin_lo.x(), s.bin_lo.y(), s.bin_lo.z());
   const Vec3 hi(s.bin_hi.x(), s.bin_hi.y(), s.bin_hi.z() + 0.05);
-  Camera camera = persp ? orbit_camera(lo, hi, q.azimuth, q.elevation, q.zoom, layout.image_width(),
-                                       layout.image_height())
-                        : slice_camera(q.view, lo, hi, layout.image_width(), layout.image_height());
-
   // Which particles (and links) are shown.
   const int axis = side ? 1 : 0;
   info.centre = std::isfinite(q.centre) ? q.centre : side ? s.tool_lateral : front ? s.tip - q.behind : s.tool_lateral;
+  // Slices are cut at the slab's face towards the viewer (side: the lower y; front: the larger x).
+  const double clip_from = side ? info.centre - 0.5 * q.thickness : info.centre + 0.5 * q.thickness;
+  Camera camera = persp ? orbit_camera(lo, hi, q.azimuth, q.elevation, q.zoom, layout.image_width(),
+                                       layout.image_height())
+                        : slice_camera(q.view, lo, hi, layout.image_width(), layout.image_height(), clip_from);
   auto shown = [&](const Vec3& x) {
     if (persp) return !q.cutaway || x.y() >= info.centre;
     return std::abs(x[axis] - info.centre) <= 0.5 * q.thickness;
   };
 
   std::vector<SphereInstance> spheres;
-  std::vector<SegmentInstance> links, under, tool_links;
+  std::vector<SegmentInstance> links, under, tool_links, broken;
   if (!force) {
     std::vector<double> seen;
     for (std::size_t k = 0; k < s.size(); ++k)
@@ -130,6 +132,13 @@ FieldImage render_field(const Snapshot& s, const FieldRequest& q, const std::str
       links.push_back(segment(a, b, d * (0.08 + 0.5 * t), colormap(t)));
       if (q.bonds && s.link_bonded[k]) under.push_back(segment(a, b, 0.06 * d, {0.45, 0.45, 0.45}));
     }
+    if (q.bonds)
+      for (const auto& b : s.broken_bond) {
+        const Vec3& x = s.position[b[0]];
+        const Vec3& y = s.position[b[1]];
+        if (!shown(0.5 * (x + y))) continue;
+        broken.push_back(segment(x, y, 0.12 * d, kBrokenColour));
+      }
     for (std::size_t k = 0; k < s.tool_particle.size(); ++k) {
       const Vec3& x = s.position[s.tool_particle[k]];
       if (!persp && !shown(x)) continue;
@@ -141,6 +150,7 @@ FieldImage render_field(const Snapshot& s, const FieldRequest& q, const std::str
       for (std::size_t k = 0; k < s.size(); ++k)
         if (shown(s.position[k])) spheres.push_back(sphere(s.position[k], 0.92 * s.radius[k], {0.90, 0.90, 0.88}));
     info.links = links.size();
+    info.broken_bonds = broken.size();
   }
   info.particles = force ? 0 : spheres.size();
   if (force && !persp) info.particles = spheres.size();
@@ -155,11 +165,12 @@ FieldImage render_field(const Snapshot& s, const FieldRequest& q, const std::str
     bin_edges(kept_lo, s.bin_hi, 0.004 * (s.bin_hi - s.bin_lo).norm(), edges);
     canvas.draw_segments(camera, edges);
   }
-  // The tool: in the side and 3d views (in a front slice its shank would hide the slab).
-  if (!front) canvas.draw_mesh(camera, s.tool, kToolColour);
+  // The tool, in every view (on slices, cut open at the slab's face).
+  canvas.draw_mesh(camera, s.tool, kToolColour);
   canvas.draw_segments(camera, under, !persp);
   canvas.draw_segments(camera, links, !persp);
   canvas.draw_segments(camera, tool_links, !persp);
+  canvas.draw_segments(camera, broken, !persp);
 
   FrameDecor decor;
   if (!persp) {
@@ -184,6 +195,8 @@ FieldImage render_field(const Snapshot& s, const FieldRequest& q, const std::str
     decor.bar_label = "contact force (N)";
     if (!tool_links.empty()) decor.legend.push_back({"contacts with the tool", kToolContactColour});
     if (q.bonds && !under.empty()) decor.legend.push_back({"intact bonds", {0.45, 0.45, 0.45}});
+    if (q.bonds && !broken.empty())
+      decor.legend.push_back({"bonds broken since the start (" + std::to_string(broken.size()) + ")", kBrokenColour});
   }
   decor.bar_min = 0.0;
   decor.bar_max = info.value_max * scale;

@@ -25,7 +25,7 @@ struct FieldRequest {
   // particles nearer the camera than the tool's mid-plane are left out.
   double azimuth = 35.0, elevation = 25.0, zoom = 1.0;
   bool cutaway = true;
-  bool bonds = false;         // force field: intact bonds drawn as thin grey lines beneath
+  bool bonds = false;         // force field: intact bonds as thin grey lines beneath, broken ones in red
   double value_max = 0.0;     // top of the colour bar (0: automatic)
   std::string title;          // empty: automatic
   std::vector<std::string> notes;
@@ -39,6 +39,7 @@ struct FieldImage {
   std::string unit;           // of the field
   std::size_t particles = 0;  // drawn
   std::size_t links = 0;      // force segments drawn (force field)
+  std::size_t broken_bonds = 0;  // broken bonds drawn (force field with bonds)
   Camera camera;              // how the image inside the frame was taken
   int image_left = 0, image_top = 0;  // where that image sits in the figure
   // Pixel of a point (bed coordinates) in the whole figure.

@@ -1,6 +1,8 @@
 #include "sim/snapshot.hpp"
 
+#include <algorithm>
 #include <fstream>
+#include <limits>
 #include <iterator>
 
 #include "sim/binary_io.hpp"
@@ -15,7 +17,20 @@ constexpr char kMagic[8] = {'S', 'B', 'S', 'N', 'A', 'P', '\x1a', '\n'};
 
 }  // namespace
 
-Snapshot take_snapshot(const Data& d, const TriangleMesh& placed_tool) {
+std::vector<std::array<Index, 2>> bond_ids(const Data& d) {
+  std::vector<std::array<Index, 2>> out;
+  const Particles& p = d.particles;
+  for (std::size_t k = 0; k < d.bonds.size(); ++k) {
+    if (!d.bonds.intact[k]) continue;
+    const Index a = p.id[d.bonds.i[k]], b = p.id[d.bonds.j[k]];
+    out.push_back({std::min(a, b), std::max(a, b)});
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+Snapshot take_snapshot(const Data& d, const TriangleMesh& placed_tool,
+                       const std::vector<std::array<Index, 2>>* bonds_at_start) {
   Snapshot s;
   const Particles& p = d.particles;
   s.position = p.position;
@@ -29,6 +44,20 @@ Snapshot take_snapshot(const Data& d, const TriangleMesh& placed_tool) {
     s.link_force.push_back(f);
     const std::int32_t b = d.pairs.bond[k];
     s.link_bonded.push_back(b >= 0 && d.bonds.intact[static_cast<std::size_t>(b)] ? 1 : 0);
+  }
+  if (bonds_at_start && !bonds_at_start->empty()) {
+    const std::vector<std::array<Index, 2>> now = bond_ids(d);
+    Index max_id = 0;
+    for (Index id : p.id) max_id = std::max(max_id, id);
+    std::vector<Index> index_of(static_cast<std::size_t>(max_id) + 1, std::numeric_limits<Index>::max());
+    for (std::size_t k = 0; k < p.size(); ++k) index_of[p.id[k]] = static_cast<Index>(k);
+    for (const auto& b : *bonds_at_start) {
+      if (std::binary_search(now.begin(), now.end(), b)) continue;
+      if (b[0] > max_id || b[1] > max_id) continue;
+      const Index i = index_of[b[0]], j = index_of[b[1]];
+      if (i == std::numeric_limits<Index>::max() || j == std::numeric_limits<Index>::max()) continue;
+      s.broken_bond.push_back({i, j});
+    }
   }
   s.tool = placed_tool;
   if (!d.tools.empty() && !placed_tool.faces.empty()) {
@@ -50,7 +79,7 @@ void save_snapshot(const std::string& path, const Snapshot& s) {
   w.put(s.time); w.put(s.tip); w.put(s.tool_speed); w.put(s.tool_lateral);
   w.put(s.bin_lo); w.put(s.bin_hi); w.put(s.diameter);
   w.put_vector(s.position); w.put_vector(s.start); w.put_vector(s.velocity); w.put_vector(s.radius);
-  w.put_vector(s.link); w.put_vector(s.link_force); w.put_vector(s.link_bonded);
+  w.put_vector(s.link); w.put_vector(s.link_force); w.put_vector(s.link_bonded); w.put_vector(s.broken_bond);
   w.put_vector(s.tool.vertices); w.put_vector(s.tool.faces);
   w.put_vector(s.tool_particle); w.put_vector(s.tool_point); w.put_vector(s.tool_force);
   std::string file(kMagic, sizeof kMagic);
@@ -88,7 +117,7 @@ Snapshot load_snapshot(const std::string& path) {
   s.time = r.get<double>(); s.tip = r.get<double>(); s.tool_speed = r.get<double>(); s.tool_lateral = r.get<double>();
   s.bin_lo = r.get<Vec3>(); s.bin_hi = r.get<Vec3>(); s.diameter = r.get<double>();
   r.get_vector(s.position); r.get_vector(s.start); r.get_vector(s.velocity); r.get_vector(s.radius);
-  r.get_vector(s.link); r.get_vector(s.link_force); r.get_vector(s.link_bonded);
+  r.get_vector(s.link); r.get_vector(s.link_force); r.get_vector(s.link_bonded); r.get_vector(s.broken_bond);
   r.get_vector(s.tool.vertices); r.get_vector(s.tool.faces);
   r.get_vector(s.tool_particle); r.get_vector(s.tool_point); r.get_vector(s.tool_force);
   const std::size_t n = s.position.size();
@@ -98,6 +127,8 @@ Snapshot load_snapshot(const std::string& path) {
     r.fail("network sections disagree in length");
   for (const auto& l : s.link)
     if (l[0] >= n || l[1] >= n) r.fail("a link names a particle that does not exist");
+  for (const auto& l : s.broken_bond)
+    if (l[0] >= n || l[1] >= n) r.fail("a broken bond names a particle that does not exist");
   for (const auto& f : s.tool.faces)
     for (Index v : f)
       if (v >= s.tool.vertices.size()) r.fail("a tool face names a vertex that does not exist");

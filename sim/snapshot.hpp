@@ -29,6 +29,7 @@ struct Snapshot {
   std::vector<std::array<Index, 2>> link;
   std::vector<float> link_force;
   std::vector<std::uint8_t> link_bonded;  // 1 if the pair has an intact bond
+  std::vector<std::array<Index, 2>> broken_bond;  // bonds of the run's start that are broken now
   // The tool where it is, and its contacts: particle, contact point, |F| in N.
   TriangleMesh tool;
   std::vector<Index> tool_particle;
@@ -40,8 +41,13 @@ struct Snapshot {
 
 // The particles and network of `data` after a step, with the tool placed as `placed_tool`
 // (bed coordinates; may be empty) and the contacts of data.tools[0] when there is a tool.
-// The caller fills in the where-and-when fields.
-Snapshot take_snapshot(const Data& data, const TriangleMesh& placed_tool);
+// With `bonds_at_start` (the bonds when the run began, as pairs of particle ids), the ones no
+// longer intact are listed too. The caller fills in the where-and-when fields.
+Snapshot take_snapshot(const Data& data, const TriangleMesh& placed_tool,
+                       const std::vector<std::array<Index, 2>>* bonds_at_start = nullptr);
+
+// The intact bonds of `data` as pairs of particle ids (smaller first), sorted.
+std::vector<std::array<Index, 2>> bond_ids(const Data& data);
 
 // Atomic write; the reader refuses (naming the file) a truncated, corrupt or foreign file.
 void save_snapshot(const std::string& path, const Snapshot& snapshot);

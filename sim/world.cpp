@@ -42,24 +42,37 @@ void pack_kinematics(Data& d) {
   }
 }
 
-void update_neighbors(const Model& model, Data& d) {
+void update_neighbors(const Model& model, Data& d, StageTimes* times) {
   const std::size_t n = d.particles.size();
   if (!d.lists_stale && d.position_at_build.size() == n && skin_used(d) <= 0.5 * model.neighbor_skin) {
     if (d.pairs.law.size() != d.pairs.size()) compute_pair_laws(model, d);  // e.g. after loading
     return;
   }
 
+  double t = omp_get_wtime();
+  auto lap = [&](double StageTimes::*slot) {
+    if (!times) return;
+    const double now = omp_get_wtime();
+    times->*slot += now - t;
+    t = now;
+  };
+  if (times) ++times->rebuilds;
   if (model.reorder_every > 0 && d.list_builds % static_cast<std::uint64_t>(model.reorder_every) == 0)
     reorder_spatially(d);
+  lap(&StageTimes::reorder);
 
   drop_broken_bonds(d);
   PairList fresh;
   build_pair_candidates(d.particles, model.neighbor_skin, fresh);
+  lap(&StageTimes::candidates);
   merge_pair_history(d.pairs, fresh);
   attach_bonds_to_pairs(d, fresh);
   d.pairs = std::move(fresh);
+  lap(&StageTimes::history);
   d.pair_incidence.build(n, d.pairs.i, d.pairs.j);
+  lap(&StageTimes::incidence);
   compute_pair_laws(model, d);
+  lap(&StageTimes::laws);
 
   WallContactList fresh_walls;
   build_wall_candidates(model, d.particles, fresh_walls);
@@ -67,11 +80,11 @@ void update_neighbors(const Model& model, Data& d) {
   d.wall_contacts = std::move(fresh_walls);
   d.wall_incidence.build_one_sided(n, d.wall_contacts.particle);
 
-
   d.position_at_build = d.particles.position;
   d.radius_at_build = d.particles.radius;
   ++d.list_builds;
   d.lists_stale = false;
+  lap(&StageTimes::wall_lists);
 }
 
 void step(const Model& model, Data& data, StageTimes* times) {
@@ -90,7 +103,7 @@ void step(const Model& model, Data& data, StageTimes* times) {
       slot += now - t;
       t = now;
     };
-    update_neighbors(model, data);
+    update_neighbors(model, data, times);
     lap(times->neighbors);
     pack_kinematics(data);
     lap(times->pack);

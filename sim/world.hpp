@@ -33,6 +33,9 @@ struct Data {
 // Wall-clock seconds spent in each stage, accumulated (for profiles and benchmarks).
 struct StageTimes {
   double neighbors = 0, pack = 0, pairs = 0, walls = 0, tools = 0, gather = 0, integrate = 0;
+  // Inside `neighbors`, on the steps that rebuild the lists.
+  double reorder = 0, candidates = 0, history = 0, incidence = 0, laws = 0, wall_lists = 0;
+  std::uint64_t rebuilds = 0;
   double total() const { return neighbors + pack + pairs + walls + tools + gather + integrate; }
 };
 
@@ -42,7 +45,7 @@ void step(const Model& model, Data& data, StageTimes* times = nullptr);
 void run_steps(const Model& model, Data& data, std::uint64_t steps);
 
 // Stages (sim/*.cpp). Exposed so that tests and tools can drive them one by one.
-void update_neighbors(const Model& model, Data& data);          // world.cpp
+void update_neighbors(const Model& model, Data& data, StageTimes* times = nullptr);  // world.cpp
 void pack_kinematics(Data& data);                                // world.cpp
 void build_pair_candidates(const Particles& p, double skin, PairList& out);  // neighbor_grid.cpp
 void build_wall_candidates(const Model& model, const Particles& p, WallContactList& out);  // walls.cpp

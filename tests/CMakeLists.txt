@@ -22,6 +22,7 @@ add_executable(soilbin_tests
   test_output_folder.cpp
   test_render.cpp
   test_golden.cpp
+  test_run_state.cpp
 )
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO_TESTS REQUIRED IMPORTED_TARGET cairo)

@@ -46,6 +46,8 @@ inline Snapshot lattice_snapshot() {
           s.link_force.push_back(static_cast<float>(f));
           s.link_bonded.push_back((i + j + k) % 3 == 0 ? 1 : 0);
         }
+  // Three bonds broken in front of the tool.
+  for (int k = 1; k < 4; ++k) s.broken_bond.push_back({index(10, 5, k), index(10, 5, k + 1)});
   s.tool = box_mesh(Vec3(0.19, -0.015, 0.05), Vec3(0.23, 0.015, 0.20));
   for (int k = 2; k < 5; ++k) {
     const Index p = index(9, 5, k);

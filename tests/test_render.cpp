@@ -121,11 +121,15 @@ TEST(Render, ForceSegmentsJoinCentresInTheColourOfTheirForce) {
   const Rgb tool = pixel_at(pic, info.figure_pixel(Vec3(0.85, 0.0, 0.40)));
   EXPECT_FALSE(is_white(tool));
   EXPECT_LT(std::abs(tool.r - tool.b), 40);
-  // Not in a front slice (its shank would hide the slab).
+  // On a front slice through it, the tool is drawn too; in front of the slab it is cut away
+  // (so that it cannot hide the slab).
   q.view = "front";
   q.centre = 0.85;
-  const FieldImage front = render_field(s, q, path);
-  EXPECT_TRUE(is_white(pixel_at(load_png(path), front.figure_pixel(Vec3(0.85, 0.0, 0.40)))));
+  const FieldImage through = render_field(s, q, path);
+  EXPECT_FALSE(is_white(pixel_at(load_png(path), through.figure_pixel(Vec3(0.85, 0.0, 0.40)))));
+  q.centre = 0.70;  // slab 0.65..0.75: the tool (0.8..0.9) lies between it and the viewer
+  const FieldImage behind = render_field(s, q, path);
+  EXPECT_TRUE(is_white(pixel_at(load_png(path), behind.figure_pixel(Vec3(0.85, 0.0, 0.40)))));
 }
 
 TEST(Render, UnknownViewFieldOrSizeIsRefused) {

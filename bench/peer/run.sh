@@ -31,7 +31,7 @@ liggghts_once() {  # ranks
     echo "LIGGGHTS failed; see $log" >&2; tail -20 "$log" >&2; exit 1; }
   # The second run's loop time, and the mean of -f_tool[1] over its thermo lines.
   awk -v ranks="$1" -v steps="$steps" '
-    /^Step/ { run++; next }
+    /^ *Step/ { run++; next }
     /^Loop time of/ { loop[run] = $4; atoms = $(NF-1) ; next }
     run == 2 && $1 ~ /^[0-9]+$/ && NF >= 5 { sum += -$3; n++; atoms_now = $2 }
     END { printf "{\"code\":\"liggghts\",\"threads\":%d,\"particles\":%d,\"steps\":%d,\"seconds\":%.6g,\"particle_steps_per_s\":%.6g,\"draft_mean\":%.6g}\n",
@@ -40,8 +40,10 @@ liggghts_once() {  # ranks
 
 for round in $(seq "$rounds"); do
   for t in 1 2; do
-    ./build/bench/bench_peer run "$scene" --warmup "$warmup" --steps "$steps" --threads "$t" | tee -a "$results"
-    liggghts_once "$t" | tee -a "$results"
+    ./build/bench/bench_peer run "$scene" --warmup "$warmup" --steps "$steps" --threads "$t" > "$work/row.json"
+    cat "$work/row.json" | tee -a "$results"
+    liggghts_once "$t" > "$work/row.json"
+    cat "$work/row.json" | tee -a "$results"
   done
 done
 
