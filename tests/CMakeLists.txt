@@ -36,11 +36,14 @@ target_compile_definitions(soilbin_tests PRIVATE SOILBIN_TEST_DATA="${CMAKE_CURR
                                                  SOILBIN_EXE="$<TARGET_FILE:soilbin>")
 add_dependencies(soilbin_tests soilbin)
 include(GoogleTest)
+# One OpenMP thread per test by default: ctest -j2 already fills both cores, and spinning
+# OpenMP teams on an oversubscribed machine cost several times their work. Tests that need
+# more threads (determinism, resume) ask for them.
 if(SOILBIN_SANITIZE)
   # Sanitized runs are slower; leaks of the GL driver and font stack are not ours.
   gtest_discover_tests(soilbin_tests DISCOVERY_TIMEOUT 120
     PROPERTIES TIMEOUT 1200
-    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer-suppressions.txt:print_suppressions=0;UBSAN_OPTIONS=print_stacktrace=1")
+    ENVIRONMENT "OMP_NUM_THREADS=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer-suppressions.txt:print_suppressions=0;UBSAN_OPTIONS=print_stacktrace=1")
 else()
-  gtest_discover_tests(soilbin_tests DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(soilbin_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 endif()
