@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <vector>
 #include <unistd.h>
 
 namespace soilbin::annotate {
@@ -35,6 +37,22 @@ inline void text(cairo_t* c, double x, double y, const std::string& s, double al
   cairo_text_extents(c, s.c_str(), &e);
   cairo_move_to(c, x - align_x * e.width - e.x_bearing, y - align_y * e.height - e.y_bearing);
   cairo_show_text(c, s.c_str());
+}
+
+// Copies an RGBA image whose rows run from the bottom (as GL leaves them) into an RGB24
+// surface with its top-left corner at (x0, y0).
+inline void blit_bottom_up(cairo_surface_t* surface, const std::vector<unsigned char>& rgba, int w, int h, int x0,
+                           int y0) {
+  cairo_surface_flush(surface);
+  unsigned char* data = cairo_image_surface_get_data(surface);
+  const int stride = cairo_image_surface_get_stride(surface);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const unsigned char* s = &rgba[(static_cast<std::size_t>(h - 1 - y) * w + x) * 4];
+      auto* p = reinterpret_cast<std::uint32_t*>(data + (y0 + y) * stride + 4 * (x0 + x));
+      *p = (0xffu << 24) | (static_cast<std::uint32_t>(s[0]) << 16) | (static_cast<std::uint32_t>(s[1]) << 8) | s[2];
+    }
+  cairo_surface_mark_dirty(surface);
 }
 
 // Writes the surface as a PNG atomically (a temporary file beside it, then a rename), and

@@ -87,16 +87,7 @@ void write_framed_png(const std::vector<unsigned char>& rgba, const FrameLayout&
   cairo_t* c = cairo_create(surface);
   cairo_set_source_rgb(c, 1, 1, 1);
   cairo_paint(c);
-  cairo_surface_flush(surface);
-  unsigned char* data = cairo_image_surface_get_data(surface);
-  const int stride = cairo_image_surface_get_stride(surface);
-  for (int y = 0; y < ph; ++y)
-    for (int x = 0; x < pw; ++x) {
-      const unsigned char* s = &rgba[(static_cast<std::size_t>(ph - 1 - y) * pw + x) * 4];
-      auto* p = reinterpret_cast<std::uint32_t*>(data + (l.top + y) * stride + 4 * (l.left + x));
-      *p = (0xffu << 24) | (static_cast<std::uint32_t>(s[0]) << 16) | (static_cast<std::uint32_t>(s[1]) << 8) | s[2];
-    }
-  cairo_surface_mark_dirty(surface);
+  annotate::blit_bottom_up(surface, rgba, pw, ph, l.left, l.top);
   cairo_select_font_face(c, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_source_rgb(c, 0, 0, 0);
   cairo_set_line_width(c, 1.0);

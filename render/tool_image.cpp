@@ -19,20 +19,6 @@ namespace {
 
 constexpr std::array<float, 3> kSteel = {0.55f, 0.60f, 0.68f};
 
-// Copies a GL image (rows from the bottom) into the cairo surface at (x0, y0).
-void blit(cairo_surface_t* surface, const std::vector<unsigned char>& rgba, int w, int h, int x0, int y0) {
-  cairo_surface_flush(surface);
-  unsigned char* data = cairo_image_surface_get_data(surface);
-  const int stride = cairo_image_surface_get_stride(surface);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const unsigned char* s = &rgba[(static_cast<std::size_t>(h - 1 - y) * w + x) * 4];
-      auto* p = reinterpret_cast<std::uint32_t*>(data + (y0 + y) * stride + 4 * (x0 + x));
-      *p = (0xffu << 24) | (static_cast<std::uint32_t>(s[0]) << 16) | (static_cast<std::uint32_t>(s[1]) << 8) | s[2];
-    }
-  cairo_surface_mark_dirty(surface);
-}
-
 }  // namespace
 
 void draw_tool_figure(const std::vector<ToolPanel>& panels, const std::string& title, const std::string& png_path,
@@ -61,16 +47,15 @@ void draw_tool_figure(const std::vector<ToolPanel>& panels, const std::string& t
     {
       GlCanvas canvas(view_w, side_h);
       canvas.draw_mesh(side, panel.mesh, kSteel);
-      blit(surface, canvas.pixels(), view_w, side_h, x0, top);
+      annotate::blit_bottom_up(surface, canvas.pixels(), view_w, side_h, x0, top);
     }
     // A close-up of the point: the lowest 0.14 m (or the whole tool if it is smaller).
-    Vec3 plo = lo, phi = hi;
-    phi.z() = std::min(hi.z(), lo.z() + 0.14);
+    const double top_of_point = std::min(hi.z(), lo.z() + 0.14);
     TriangleMesh point;
     point.vertices = panel.mesh.vertices;
     for (std::size_t f = 0; f < panel.mesh.faces.size(); ++f) {
       bool low = false;
-      for (int v = 0; v < 3; ++v) low = low || panel.mesh.corner(f, v).z() <= phi.z();
+      for (int v = 0; v < 3; ++v) low = low || panel.mesh.corner(f, v).z() <= top_of_point;
       if (low) point.faces.push_back(panel.mesh.faces[f]);
     }
     Vec3 qlo = Vec3::Constant(1e300), qhi = Vec3::Constant(-1e300);
@@ -79,13 +64,13 @@ void draw_tool_figure(const std::vector<ToolPanel>& panels, const std::string& t
         qlo = qlo.cwiseMin(point.vertices[v]);
         qhi = qhi.cwiseMax(point.vertices[v]);
       }
-    qhi.z() = std::min(qhi.z(), phi.z());
+    qhi.z() = std::min(qhi.z(), top_of_point);
     const Camera close = orbit_camera(qlo, qhi, 55.0, 35.0, 1.1, view_w, close_h);
     const int close_y = top + side_h + gap;
     {
       GlCanvas canvas(view_w, close_h);
       canvas.draw_mesh(close, point, kSteel);
-      blit(surface, canvas.pixels(), view_w, close_h, x0, close_y);
+      annotate::blit_bottom_up(surface, canvas.pixels(), view_w, close_h, x0, close_y);
     }
     cairo_select_font_face(c, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
     cairo_set_source_rgb(c, 0, 0, 0);

@@ -8,40 +8,19 @@
 #include <filesystem>
 
 #include "render/plot.hpp"
+#include "tests/picture.hpp"
 
 using namespace soilbin;
+using namespace soilbin::testing;
 
 namespace {
 
-struct Image {
-  int width = 0, height = 0;
-  std::vector<std::uint32_t> pixels;
-  std::uint32_t at(int x, int y) const { return pixels[static_cast<std::size_t>(y) * width + x] & 0xffffffu; }
-};
-
-Image load(const std::string& path) {
-  cairo_surface_t* s = cairo_image_surface_create_from_png(path.c_str());
-  Image img;
-  if (cairo_surface_status(s) == CAIRO_STATUS_SUCCESS) {
-    img.width = cairo_image_surface_get_width(s);
-    img.height = cairo_image_surface_get_height(s);
-    const int stride = cairo_image_surface_get_stride(s);
-    const unsigned char* data = cairo_image_surface_get_data(s);
-    for (int y = 0; y < img.height; ++y)
-      for (int x = 0; x < img.width; ++x)
-        img.pixels.push_back(*reinterpret_cast<const std::uint32_t*>(data + y * stride + 4 * x));
-  }
-  cairo_surface_destroy(s);
-  return img;
-}
-
 // Whether a pixel of the first series' colour (a blue) lies in the given region.
-bool blue_in(const Image& img, int x0, int x1, int y0, int y1) {
+bool blue_in(const Picture& img, int x0, int x1, int y0, int y1) {
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x) {
-      const std::uint32_t p = img.at(x, y);
-      const int r = (p >> 16) & 255, g = (p >> 8) & 255, b = p & 255;
-      if (b > 140 && r < 40 && g < 120) return true;
+      const Rgb c = img.at(x, y);
+      if (c.b > 140 && c.r < 40 && c.g < 120) return true;
     }
   return false;
 }
@@ -65,12 +44,12 @@ TEST(Plot, DrawsTheSeriesWhereItBelongs) {
   plot.lines.push_back({"mean 500 N", 500.0});
   const std::string path = (std::filesystem::temp_directory_path() / "soilbin_plot.png").string();
   draw_plot(plot, path);
-  const Image img = load(path);
+  const Picture img = load_png(path);
   ASSERT_EQ(img.width, plot.width);
   ASSERT_EQ(img.height, plot.height);
   std::size_t differing = 0;
-  for (std::uint32_t p : img.pixels) differing += (p & 0xffffffu) != img.pixels[0];
-  EXPECT_GT(differing, img.pixels.size() / 100) << "a nearly uniform frame";
+  for (std::uint32_t p : img.px) differing += p != img.px[0];
+  EXPECT_GT(differing, img.px.size() / 100) << "a nearly uniform frame";
   // Frame: x from 100 to width - 30, y from 60 to height - 80 (plot.cpp). The line rises
   // from the lower left to the upper right.
   EXPECT_TRUE(blue_in(img, 100, 160, img.height - 140, img.height - 80));
