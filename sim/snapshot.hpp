@@ -12,7 +12,7 @@
 
 namespace soilbin {
 
-constexpr std::uint32_t kSnapshotVersion = 1;
+constexpr std::uint32_t kSnapshotVersion = 2;  // 2: broken bonds
 
 struct Snapshot {
   // Where and when.
