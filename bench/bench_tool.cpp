@@ -82,6 +82,12 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(times.rebuilds), 100 * times.reorder / all,
                 100 * times.candidates / all, 100 * times.history / all, 100 * times.incidence / all,
                 100 * times.laws / all, 100 * times.wall_lists / all);
+    std::size_t bonded = 0;
+    for (std::size_t k = 0; k < d.pairs.size(); ++k) bonded += d.pairs.bond[k] >= 0;
+    std::printf("interactions: %.2f listed pairs, %.2f touching, %.2f bonded per particle\n",
+                static_cast<double>(d.pairs.size()) / d.particles.size(),
+                static_cast<double>(touching_pairs(d)) / d.particles.size(),
+                static_cast<double>(bonded) / d.particles.size());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_tool: %s\n", e.what());
     return 1;

@@ -1,5 +1,6 @@
 // Parallel bonds: installation, removal of broken ones, and their place in the pair list
-// (the force law itself is in bond_model.hpp, evaluated with the pair's contact).
+// (the force law itself is in bond_model.hpp, evaluated with the pair's contact). Bonds are
+// kept in (i, j) order, like the pairs, so that the pair kernel reads them in sequence.
 #include <algorithm>
 #include <numeric>
 
@@ -13,9 +14,8 @@ std::size_t install_bonds(const Model& model, Data& d, double gap_tolerance) {
     // The list does not reach that far: bond from a wider candidate list, and let the next
     // rebuild attach the new bonds to the ordinary list.
     PairList wide;
-    build_pair_candidates(p, gap_tolerance, wide);
-    merge_pair_history(d.pairs, wide);
-    attach_bonds_to_pairs(d, wide);
+    sort_bonds(d);
+    build_pair_list(p, gap_tolerance, d.bonds, d.pairs, wide);
     d.pairs = std::move(wide);
     d.pair_incidence.build(p.size(), d.pairs.i, d.pairs.j);
     compute_pair_laws(model, d);
@@ -56,41 +56,26 @@ void drop_broken_bonds(Data& d) {
   b.resize(keep);
 }
 
-void attach_bonds_to_pairs(Data& d, PairList& pairs) {
-  const BondList& b = d.bonds;
-  std::vector<std::size_t> order(b.size());
+void sort_bonds(Data& d) {
+  BondList& b = d.bonds;
+  auto less = [&](std::size_t x, std::size_t y) { return b.i[x] != b.i[y] ? b.i[x] < b.i[y] : b.j[x] < b.j[y]; };
+  bool sorted = true;
+  for (std::size_t k = 1; k < b.size() && sorted; ++k) sorted = less(k - 1, k);
+  if (sorted) return;
+  std::vector<std::size_t> order(b.size());  // order[new] = old
   std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
-    return b.i[x] != b.i[y] ? b.i[x] < b.i[y] : b.j[x] < b.j[y];
-  });
-  // Merge the bonded pairs (sorted) into the candidates (sorted): a bond stretched past
-  // the candidate distance still needs its pair.
-  PairList out;
-  out.resize(pairs.size() + b.size());
-  std::size_t a = 0, c = 0, o = 0;
-  auto less = [&](std::size_t p, std::size_t q) {
-    return pairs.i[p] != b.i[q] ? pairs.i[p] < b.i[q] : pairs.j[p] < b.j[q];
+  std::sort(order.begin(), order.end(), less);
+  std::vector<std::int32_t> new_of(b.size());
+  for (std::size_t k = 0; k < order.size(); ++k) new_of[order[k]] = static_cast<std::int32_t>(k);
+  auto permute = [&](auto& v) {
+    std::remove_reference_t<decltype(v)> out(v.size());
+    for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[order[k]];
+    v.swap(out);
   };
-  while (a < pairs.size() || c < order.size()) {
-    const bool take_pair = c == order.size() || (a < pairs.size() && less(a, order[c]));
-    const bool same = a < pairs.size() && c < order.size() && pairs.i[a] == b.i[order[c]] && pairs.j[a] == b.j[order[c]];
-    if (same) {
-      out.i[o] = pairs.i[a]; out.j[o] = pairs.j[a]; out.shear[o] = pairs.shear[a];
-      out.bond[o] = static_cast<std::int32_t>(order[c]);
-      ++a; ++c;
-    } else if (take_pair) {
-      out.i[o] = pairs.i[a]; out.j[o] = pairs.j[a]; out.shear[o] = pairs.shear[a];
-      out.bond[o] = -1;
-      ++a;
-    } else {
-      out.i[o] = b.i[order[c]]; out.j[o] = b.j[order[c]];
-      out.bond[o] = static_cast<std::int32_t>(order[c]);
-      ++c;
-    }
-    ++o;
-  }
-  out.resize(o);
-  pairs = std::move(out);
+  permute(b.i); permute(b.j); permute(b.normal_force); permute(b.shear_force);
+  permute(b.twist_moment); permute(b.bend_moment); permute(b.intact);
+  for (auto& k : d.pairs.bond)
+    if (k >= 0) k = new_of[static_cast<std::size_t>(k)];
 }
 
 }  // namespace soilbin

@@ -27,15 +27,6 @@ void Incidence::build_one_sided(std::size_t particles, const std::vector<Index>&
   for (std::size_t k = 0; k < owner.size(); ++k) entry[fill[owner[k]]++] = static_cast<Index>(k << 1);
 }
 
-void merge_pair_history(const PairList& old, PairList& fresh) {
-  std::size_t a = 0;
-  for (std::size_t b = 0; b < fresh.size(); ++b) {
-    const Index fi = fresh.i[b], fj = fresh.j[b];
-    while (a < old.size() && (old.i[a] < fi || (old.i[a] == fi && old.j[a] < fj))) ++a;
-    if (a < old.size() && old.i[a] == fi && old.j[a] == fj) fresh.shear[b] = old.shear[a];
-  }
-}
-
 void merge_wall_history(const WallContactList& old, WallContactList& fresh) {
   std::size_t a = 0;
   for (std::size_t b = 0; b < fresh.size(); ++b) {

@@ -4,6 +4,7 @@
 // pair results in a fixed order (deterministic for any thread count).
 #include <vector>
 
+#include "sim/bond_beam.hpp"
 #include "sim/contact_model.hpp"
 #include "sim/vec.hpp"
 
@@ -25,9 +26,16 @@ constexpr std::ptrdiff_t kPrefetchDistance = 16;
 struct alignas(64) Kinematics {
   double x, y, z, r;
   float vx, vy, vz, wx, wy, wz;
+  std::uint32_t law_class;  // see PairList::law
   Vec3 position() const { return Vec3(x, y, z); }
   Vec3 velocity() const { return Vec3(vx, vy, vz); }
   Vec3 spin() const { return Vec3(wx, wy, wz); }
+};
+
+// What a pair of particles obeys: the contact law, and the beam if they are bonded.
+struct PairLaw {
+  LinearContact contact;
+  BondBeam beam;
 };
 
 // Candidate pairs i < j within r_i + r_j + skin, plus every bonded pair however far it has
@@ -38,7 +46,11 @@ struct PairList {
   std::vector<Vec3> shear;          // stored shear spring force acting on i
   std::vector<double> normal_force; // spring normal force this step (0 if not touching)
   std::vector<PairResult> result;
-  std::vector<LinearContact> law;   // cached contact constants (derived; empty = to compute)
+  // Cached constants (derived; empty = to compute). Particles with the same properties share
+  // a class, and a pair's law is law[class_i * law_classes + class_j]: a table that stays in
+  // cache. With too many classes (a spread of sizes) law_classes is 0 and law is per pair.
+  std::vector<PairLaw> law;
+  std::uint32_t law_classes = 0;
 
   std::size_t size() const { return i.size(); }
   void resize(std::size_t n) {
@@ -64,8 +76,8 @@ struct WallContactList {
   }
 };
 
-// Parallel bonds, i < j. Order is fixed at installation (and kept through reordering);
-// a broken bond is dropped at the next list rebuild and never comes back. The bond's
+// Parallel bonds, i < j, kept sorted by (i, j) at every list build (sort_bonds); a broken
+// bond is dropped at the next list rebuild and never comes back. The bond's
 // force is computed with its pair's contact (the pair list points here).
 struct BondList {
   std::vector<Index> i, j;
@@ -93,8 +105,7 @@ struct Incidence {
   void build_one_sided(std::size_t particles, const std::vector<Index>& owner);
 };
 
-// Copy shear history from `old` into `fresh` for pairs present in both (both sorted by (i, j)).
-void merge_pair_history(const PairList& old, PairList& fresh);
+// Copy shear history from `old` into `fresh` for contacts present in both (sorted alike).
 void merge_wall_history(const WallContactList& old, WallContactList& fresh);
 
 }  // namespace soilbin

@@ -72,23 +72,42 @@ Grid build_grid(const Particles& p, double skin) {
 
 }  // namespace
 
-void build_pair_candidates(const Particles& p, double skin, PairList& out) {
+void build_pair_list(const Particles& p, double skin, const BondList& bonds, const PairList& old,
+                     PairList& out) {
   const std::size_t n = p.size();
-  out.clear();
-  if (n == 0) return;
+  if (n == 0) {
+    out.resize(0);
+    return;
+  }
   const Grid g = build_grid(p, skin);
 
-  const int threads = omp_get_max_threads();
-  std::vector<std::vector<Index>> part_i(threads), part_j(threads);
-#pragma omp parallel num_threads(threads) if (static_cast<std::ptrdiff_t>(n) > parallel_threshold())
+  // Per-thread parts, kept between builds so that a rebuild does not page in fresh memory.
+  struct Part {
+    std::vector<Index> i, j, found;
+    std::vector<std::int32_t> bond;
+    std::vector<Vec3> shear;
+  };
+  static thread_local std::vector<Part> kept;  // the calling thread's
+  std::vector<Part>& parts = kept;  // named so: inside the team, `kept` would be each worker's own
+  const int threads = static_cast<std::ptrdiff_t>(n) > parallel_threshold() ? omp_get_max_threads() : 1;
+  if (parts.size() < static_cast<std::size_t>(threads)) parts.resize(static_cast<std::size_t>(threads));
+  std::vector<std::size_t> offset(static_cast<std::size_t>(threads) + 1, 0);
+
+  auto pair_less = [](Index ai, Index aj, Index bi, Index bj) { return ai != bi ? ai < bi : aj < bj; };
+#pragma omp parallel num_threads(threads)
   {
     const int t = omp_get_thread_num();
     const int nt = omp_get_num_threads();
     // Contiguous ranges of i per thread, concatenated in thread order: sorted by (i, j).
     const std::size_t lo = n * t / nt, hi = n * (t + 1) / nt;
-    std::vector<Index>& li = part_i[t];
-    std::vector<Index>& lj = part_j[t];
-    std::vector<Index> found;
+    Part& part = parts[static_cast<std::size_t>(t)];
+    part.i.clear(); part.j.clear(); part.bond.clear(); part.shear.clear();
+    std::vector<Index>& found = part.found;
+    // Where this range starts in the old list and in the bonds (both sorted by (i, j)).
+    std::size_t o = static_cast<std::size_t>(
+        std::lower_bound(old.i.begin(), old.i.end(), static_cast<Index>(lo)) - old.i.begin());
+    std::size_t b = static_cast<std::size_t>(
+        std::lower_bound(bonds.i.begin(), bonds.i.end(), static_cast<Index>(lo)) - bonds.i.begin());
     for (std::size_t a = lo; a < hi; ++a) {
       const Vec3& xa = p.position[a];
       const double ra = p.radius[a];
@@ -100,28 +119,57 @@ void build_pair_candidates(const Particles& p, double skin, PairList& out) {
           for (long x = std::max(0L, cx - 1); x <= std::min(g.nx - 1, cx + 1); ++x) {
             const long c = (z * g.ny + y) * g.nx + x;
             for (Index s = g.start[c]; s < g.start[c + 1]; ++s) {
-              const Index b = g.sorted[s];
-              if (b <= a) continue;
-              const double reach = ra + p.radius[b] + skin;
-              if ((p.position[b] - xa).squaredNorm() < reach * reach) found.push_back(b);
+              const Index q = g.sorted[s];
+              if (q <= a) continue;
+              const double reach = ra + p.radius[q] + skin;
+              if ((p.position[q] - xa).squaredNorm() < reach * reach) found.push_back(q);
             }
           }
       std::sort(found.begin(), found.end());
-      for (Index b : found) {
-        li.push_back(static_cast<Index>(a));
-        lj.push_back(b);
+      // Union with a's bonds (a bond stretched beyond the list's reach keeps its pair), and
+      // the shear history of pairs the old list had.
+      std::size_t f = 0;
+      const Index ia = static_cast<Index>(a);
+      for (;;) {
+        while (b < bonds.size() && bonds.i[b] == ia && !bonds.intact[b]) ++b;
+        const bool has_bond = b < bonds.size() && bonds.i[b] == ia;
+        if (f == found.size() && !has_bond) break;
+        Index j;
+        std::int32_t bond = -1;
+        if (has_bond && (f == found.size() || bonds.j[b] <= found[f])) {
+          j = bonds.j[b];
+          bond = static_cast<std::int32_t>(b);
+          if (f < found.size() && found[f] == j) ++f;
+          ++b;
+        } else {
+          j = found[f++];
+        }
+        while (o < old.size() && pair_less(old.i[o], old.j[o], ia, j)) ++o;
+        part.i.push_back(ia);
+        part.j.push_back(j);
+        part.bond.push_back(bond);
+        part.shear.push_back(o < old.size() && old.i[o] == ia && old.j[o] == j ? old.shear[o] : Vec3::Zero());
       }
     }
+    offset[static_cast<std::size_t>(t) + 1] = part.i.size();
+#pragma omp barrier
+#pragma omp single
+    {
+      for (int u = 0; u < nt; ++u) offset[static_cast<std::size_t>(u) + 1] += offset[static_cast<std::size_t>(u)];
+      out.resize(offset[static_cast<std::size_t>(nt)]);
+    }
+    const std::size_t at = offset[static_cast<std::size_t>(t)];
+    std::copy(part.i.begin(), part.i.end(), out.i.begin() + at);
+    std::copy(part.j.begin(), part.j.end(), out.j.begin() + at);
+    std::copy(part.bond.begin(), part.bond.end(), out.bond.begin() + at);
+    std::copy(part.shear.begin(), part.shear.end(), out.shear.begin() + at);
+    std::fill(out.normal_force.begin() + at, out.normal_force.begin() + at + part.i.size(), 0.0);
+    std::fill(out.result.begin() + at, out.result.begin() + at + part.i.size(), PairResult{});
   }
-  std::size_t total = 0;
-  for (int t = 0; t < threads; ++t) total += part_i[t].size();
-  out.resize(total);
-  std::size_t at = 0;
-  for (int t = 0; t < threads; ++t) {
-    std::copy(part_i[t].begin(), part_i[t].end(), out.i.begin() + at);
-    std::copy(part_j[t].begin(), part_j[t].end(), out.j.begin() + at);
-    at += part_i[t].size();
-  }
+}
+
+void build_pair_candidates(const Particles& p, double skin, PairList& out) {
+  build_pair_list(p, skin, BondList{}, PairList{}, out);
 }
 
 }  // namespace soilbin

@@ -31,6 +31,7 @@ void pack_kinematics(Data& d) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
   d.kinematics.resize(p.size());
   Kinematics* out = d.kinematics.data();
+  const bool classed = d.law_class.size() == p.size();
 #pragma omp parallel for schedule(static) if (n > parallel_threshold())
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     const Vec3& x = p.position[k];
@@ -38,14 +39,15 @@ void pack_kinematics(Data& d) {
     const Vec3& w = p.spin[k];
     out[k] = Kinematics{x.x(), x.y(), x.z(), p.radius[k],
                         static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z()),
-                        static_cast<float>(w.x()), static_cast<float>(w.y()), static_cast<float>(w.z())};
+                        static_cast<float>(w.x()), static_cast<float>(w.y()), static_cast<float>(w.z()),
+                        classed ? d.law_class[k] : 0u};
   }
 }
 
 void update_neighbors(const Model& model, Data& d, StageTimes* times) {
   const std::size_t n = d.particles.size();
   if (!d.lists_stale && d.position_at_build.size() == n && skin_used(d) <= 0.5 * model.neighbor_skin) {
-    if (d.pairs.law.size() != d.pairs.size()) compute_pair_laws(model, d);  // e.g. after loading
+    if (d.pairs.law.empty() && d.pairs.size() > 0) compute_pair_laws(model, d);  // e.g. after loading
     return;
   }
 
@@ -62,13 +64,10 @@ void update_neighbors(const Model& model, Data& d, StageTimes* times) {
   lap(&StageTimes::reorder);
 
   drop_broken_bonds(d);
-  PairList fresh;
-  build_pair_candidates(d.particles, model.neighbor_skin, fresh);
+  sort_bonds(d);
+  build_pair_list(d.particles, model.neighbor_skin, d.bonds, d.pairs, d.spare_pairs);
+  std::swap(d.pairs, d.spare_pairs);
   lap(&StageTimes::candidates);
-  merge_pair_history(d.pairs, fresh);
-  attach_bonds_to_pairs(d, fresh);
-  d.pairs = std::move(fresh);
-  lap(&StageTimes::history);
   d.pair_incidence.build(n, d.pairs.i, d.pairs.j);
   lap(&StageTimes::incidence);
   compute_pair_laws(model, d);

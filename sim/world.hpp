@@ -13,10 +13,12 @@ namespace soilbin {
 struct Data {
   Particles particles;
   PairList pairs;
+  PairList spare_pairs;  // the list before the last build: its storage is reused by the next
   WallContactList wall_contacts;
   BondList bonds;
   Incidence pair_incidence, wall_incidence;
   std::vector<Kinematics> kinematics;  // packed copy of the particles for the pair kernels
+  std::vector<std::uint32_t> law_class; // per particle, into PairList::law (compute_pair_laws)
 
   // Verlet-list bookkeeping: where particles were, and how big, when the lists were built.
   std::vector<Vec3> position_at_build;
@@ -47,7 +49,11 @@ void run_steps(const Model& model, Data& data, std::uint64_t steps);
 // Stages (sim/*.cpp). Exposed so that tests and tools can drive them one by one.
 void update_neighbors(const Model& model, Data& data, StageTimes* times = nullptr);  // world.cpp
 void pack_kinematics(Data& data);                                // world.cpp
-void build_pair_candidates(const Particles& p, double skin, PairList& out);  // neighbor_grid.cpp
+// The pair list (neighbor_grid.cpp): candidate pairs within r_i + r_j + skin, united with the
+// intact bonds (sorted by (i, j)) and given the shear history of the pairs `old` had.
+void build_pair_list(const Particles& p, double skin, const BondList& bonds, const PairList& old,
+                     PairList& out);
+void build_pair_candidates(const Particles& p, double skin, PairList& out);  // no bonds, no history
 void build_wall_candidates(const Model& model, const Particles& p, WallContactList& out);  // walls.cpp
 void reorder_spatially(Data& data);                              // renumber.cpp
 // Removes the flagged particles and every interaction that involves them (renumber.cpp).
@@ -63,7 +69,8 @@ void damp_and_integrate(const Model& model, Data& data);         // damping_inte
 // update_neighbors first); returns the count.
 std::size_t install_bonds(const Model& model, Data& data, double gap_tolerance);
 void drop_broken_bonds(Data& data);
-// Points each candidate pair at its bond, adding the pairs of bonds stretched beyond the list.
-void attach_bonds_to_pairs(Data& data, PairList& pairs);
+// Puts the bonds in (i, j) order, the pair list's, if they are not (after reordering, or
+// bonds added to earlier ones); the pairs' bond indices follow. Physics does not depend on it.
+void sort_bonds(Data& data);
 
 }  // namespace soilbin
