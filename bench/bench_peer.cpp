@@ -177,6 +177,7 @@ int main(int argc, char** argv) {
     Start s = start_state(scene_file);
     run_steps(s.model, s.data, static_cast<std::uint64_t>(warmup));
     double draft = 0.0;
+    const std::uint64_t builds_before = s.data.list_builds;
     const double t0 = omp_get_wtime();
     for (long k = 0; k < steps; ++k) {
       step(s.model, s.data);
@@ -191,7 +192,13 @@ int main(int argc, char** argv) {
     j["seconds"] = seconds;
     j["particle_steps_per_s"] = s.data.particles.size() * static_cast<double>(steps) / seconds;
     j["draft_mean"] = draft / static_cast<double>(steps / 10);
-    j["list_builds"] = s.data.list_builds;
+    j["list_builds"] = s.data.list_builds - builds_before;  // while timed
+    std::size_t fastest = 0;
+    for (std::size_t k = 1; k < s.data.particles.size(); ++k)
+      if (s.data.particles.velocity[k].squaredNorm() > s.data.particles.velocity[fastest].squaredNorm()) fastest = k;
+    const Vec3& x = s.data.particles.position[fastest];
+    j["fastest_speed"] = s.data.particles.velocity[fastest].norm();
+    j["fastest_at"] = {x.x(), x.y(), x.z()};
     std::printf("%s\n", j.dump().c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_peer: %s\n", e.what());
