@@ -56,13 +56,13 @@ void check_run_state(const Scene& scene, const Data& d, std::uint64_t step) {
     if (!x.allFinite() || !p.velocity[k].allFinite()) {
       msg << "step " << step << ": particle " << p.id[k]
           << " has a non-finite position or velocity; the time step is probably too large for the stiffness "
-             "(lower [solver] dt_factor) or a tool is too stiff for it";
+             "(lower [run] dt_factor) or a tool is too stiff for it";
       throw std::runtime_error(msg.str());
     }
     const double r = p.radius[k];
     if (x.z() < -r || x.x() < -r || x.x() > length + r || std::abs(x.y()) > half + r) {
       msg << "step " << step << ": particle " << p.id[k] << " left the bin at (" << x.x() << ", " << x.y() << ", "
-          << x.z() << ") m through a wall or the floor; the step is probably unstable (lower [solver] dt_factor)";
+          << x.z() << ") m through a wall or the floor; the step is probably unstable (lower [run] dt_factor)";
       throw std::runtime_error(msg.str());
     }
   }
@@ -176,7 +176,7 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, Fold
     model.dt = resumed.dt;
   } else {
     bed = obtain_bed(scene, model, false, quiet);
-    choose_time_step(model, bed.data, scene.bed.dt_factor, scene.dt_requested);
+    choose_time_step(model, bed.data, scene.run.dt_factor, scene.dt_requested);
     bed.data.time = 0.0;
     bed.data.step = 0;
     bed.data.particles.start = bed.data.particles.position;

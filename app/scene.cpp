@@ -349,6 +349,7 @@ Scene load_scene(const std::string& path) {
   s.run.vtk_every = run.number("vtk_every", 0.25, 0.0, 1e3);
   s.run.checkpoint_minutes = run.number("checkpoint_minutes", 10.0, 0.0, 1e6);
   s.run.checkpoint_every = static_cast<int>(run.integer("checkpoint_every", 0, 0, 1000000000));
+  s.run.dt_factor = run.number("dt_factor", s.bed.dt_factor, 1e-4, 1.0);
   s.run.stable_from = run.number("stable_from", std::min(0.7, 0.7 / 1.5 * s.bed.bin.length), -1e3, 1e3);
   s.run.stable_to = run.number("stable_to", std::min(1.4, 1.4 / 1.5 * s.bed.bin.length), -1e3, 1e3);
   if (s.run.stable_to <= s.run.stable_from) {

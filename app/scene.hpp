@@ -38,6 +38,7 @@ struct RunSpec {
   double vtk_every = 0.25;    // m of travel between VTK frames (0: none)
   double checkpoint_minutes = 10.0;  // wall-clock minutes between checkpoints (0: none)
   int checkpoint_every = 0;          // also every this many steps (0: none)
+  double dt_factor = 0.0;            // the pass's time-step factor (0: [solver] dt_factor)
 };
 
 // The [figures] table: snapshots of the pass and the images drawn of them.

@@ -51,7 +51,7 @@ int main(int argc, char** argv) {
       model.neighbor_skin = skin * scene.bed.diameter;
       d.lists_stale = true;
     }
-    choose_time_step(model, d, scene.bed.dt_factor, scene.dt_requested);
+    choose_time_step(model, d, scene.run.dt_factor, scene.dt_requested);
     // Clock starts at 0 with the tool at its carved place.
     d.time = 0.0;
     run_steps(model, d, 20);

@@ -143,34 +143,46 @@ void build_pair_list(const Particles& p, double skin, const BondList& bonds, con
         std::lower_bound(bonds.i.begin(), bonds.i.end(), static_cast<Index>(lo)) - bonds.i.begin());
     const Index* start = g.start.data();
     const Index* sorted = g.sorted.data();
+    const Vec3* position = p.position.data();
+    const double* radius = p.radius.data();
+    if (found.size() < 64) found.resize(64);
     for (std::size_t a = lo; a < hi; ++a) {
-      const Vec3 xa = p.position[a];
-      const double ra = p.radius[a] + skin;
+      const Vec3 xa = position[a];
+      const double ra = radius[a] + skin;
       const long home = g.cell_of[a];
-      found.clear();
+      // Raw writes into `found` (grown when full, which a dense packing never needs) keep
+      // the loop free of calls, so the compiler holds the arrays in registers.
+      Index* hit = found.data();
+      std::size_t hits = 0;
       for (long offset_c : stencil) {
         const long c = home + offset_c;
         for (Index s = start[c], e = start[c + 1]; s < e; ++s) {
           const Index q = sorted[s];
           if (q <= a) continue;
-          const double reach = ra + p.radius[q];
-          if ((p.position[q] - xa).squaredNorm() < reach * reach) found.push_back(q);
+          const double reach = ra + radius[q];
+          if ((position[q] - xa).squaredNorm() < reach * reach) {
+            if (hits == found.size()) {
+              found.resize(2 * found.size());
+              hit = found.data();
+            }
+            hit[hits++] = q;
+          }
         }
       }
-      std::sort(found.begin(), found.end());
+      std::sort(hit, hit + hits);
       // Union with a's bonds: a bond stretched beyond the list's reach keeps its pair.
       std::size_t f = 0;
       const Index ia = static_cast<Index>(a);
       for (;;) {
         while (b < bonds.size() && bonds.i[b] == ia && !bonds.intact[b]) ++b;
         const bool has_bond = b < bonds.size() && bonds.i[b] == ia;
-        if (f == found.size() && !has_bond) break;
+        if (f == hits && !has_bond) break;
         std::int32_t bond = -1;
         Index j;
-        if (has_bond && (f == found.size() || bonds.j[b] <= found[f])) {
+        if (has_bond && (f == hits || bonds.j[b] <= hit[f])) {
           j = bonds.j[b];
           bond = static_cast<std::int32_t>(b);
-          if (f < found.size() && found[f] == j) ++f;
+          if (f < hits && hit[f] == j) ++f;
           ++b;
         } else {
           j = found[f++];

@@ -56,6 +56,15 @@ TEST(Scene, TheShippedScenesLoad) {
   EXPECT_DOUBLE_EQ(study.points[0].measured, 4474.0);
 }
 
+TEST(Scene, ThePassTimeStepFactorDefaultsToTheSettlingOne) {
+  EXPECT_DOUBLE_EQ(load_scene(write_temp("a.toml", "[solver]\ndt_factor = 0.3\n")).run.dt_factor, 0.3);
+  const Scene both = load_scene(write_temp("b.toml", "[solver]\ndt_factor = 0.3\n[run]\ndt_factor = 0.4\n"));
+  EXPECT_DOUBLE_EQ(both.bed.dt_factor, 0.3);
+  EXPECT_DOUBLE_EQ(both.run.dt_factor, 0.4);
+  EXPECT_DOUBLE_EQ(load_scene(std::string(SOILBIN_SCENES) + "/paper/T1.toml").run.dt_factor, 0.4);
+  EXPECT_TRUE(has(scene_error("[run]\ndt_factor = 1.5\n"), "dt_factor")) << scene_error("[run]\ndt_factor = 1.5\n");
+}
+
 TEST(Scene, UnknownKeyNamesFileLineAndKey) {
   const std::string e = scene_error("[bed]\nheight = 0.5\nheigth = 0.4\n");
   EXPECT_TRUE(has(e, "unknown key 'bed.heigth'")) << e;
