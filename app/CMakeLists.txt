@@ -2,4 +2,7 @@
 add_library(soilbin_cli STATIC output_folder.cpp figures.cpp scene.cpp scene_tool.cpp bed_cache.cpp pass.cpp study.cpp report.cpp vtk.cpp cmd_bed.cpp cmd_run.cpp cmd_tool.cpp cmd_render.cpp progress.cpp)
 target_link_libraries(soilbin_cli PUBLIC soilbin_sim soilbin_render toml11::toml11 CLI11::CLI11 nlohmann_json::nlohmann_json)
 add_executable(soilbin main.cpp)
+if(SOILBIN_SANITIZE)
+  target_sources(soilbin PRIVATE ${PROJECT_SOURCE_DIR}/tests/sanitizer_defaults.cpp)  # leak suppressions
+endif()
 target_link_libraries(soilbin PRIVATE soilbin_cli)

@@ -26,7 +26,8 @@ inline BondBeam make_bond_beam(const BondParams& bp, double r_i, double r_j) {
 // Advances bond k by one step. n points from i to j; v_rel is j's velocity relative to i
 // at the bond centre; d_theta = (w_j - w_i) dt. Returns false when the bond breaks (its
 // state is then left as it was at breakage); otherwise the bond's force and moment on i.
-inline bool parallel_bond_step(const BondBeam& bp, BondList& b, std::size_t k, const Vec3& n,
+// Always inlined into the pair kernel (gcc otherwise leaves it a call).
+[[gnu::always_inline]] inline bool parallel_bond_step(const BondBeam& bp, BondList& b, std::size_t k, const Vec3& n,
                                const Vec3& v_rel, const Vec3& d_theta, double dt, Vec3& force_on_i,
                                Vec3& moment_on_i) {
   const double inv_area = bp.inv_area;

@@ -126,8 +126,10 @@ void build_pair_list(const Particles& p, double skin, const BondList& bonds, con
   std::vector<Part>& parts = kept;  // named so: inside the team, `kept` would be each worker's own
   if (parts.size() < static_cast<std::size_t>(threads)) parts.resize(static_cast<std::size_t>(threads));
   std::vector<std::size_t> offset(static_cast<std::size_t>(threads) + 1, 0);
-  long stencil[27];
-  for (int k = 0; k < 27; ++k) stencil[k] = ((k / 9 - 1) * g.ny + (k / 3 % 3 - 1)) * g.nx + (k % 3 - 1);
+  // The 27 cells about a particle's are 9 runs of 3 cells adjacent in x, and so adjacent in
+  // `sorted`: 9 ranges to scan. `row` is the offset of each run's first cell from the home cell.
+  long row[9];
+  for (int k = 0; k < 9; ++k) row[k] = ((k / 3 - 1) * g.ny + (k % 3 - 1)) * g.nx - 1;
 
 #pragma omp parallel num_threads(threads)
   {
@@ -154,9 +156,9 @@ void build_pair_list(const Particles& p, double skin, const BondList& bonds, con
       // the loop free of calls, so the compiler holds the arrays in registers.
       Index* hit = found.data();
       std::size_t hits = 0;
-      for (long offset_c : stencil) {
+      for (long offset_c : row) {
         const long c = home + offset_c;
-        for (Index s = start[c], e = start[c + 1]; s < e; ++s) {
+        for (Index s = start[c], e = start[c + 3]; s < e; ++s) {
           const Index q = sorted[s];
           if (q <= a) continue;
           const double reach = ra + radius[q];
@@ -185,7 +187,7 @@ void build_pair_list(const Particles& p, double skin, const BondList& bonds, con
           if (f < hits && hit[f] == j) ++f;
           ++b;
         } else {
-          j = found[f++];
+          j = hit[f++];
         }
         part.i.push_back(ia);
         part.j.push_back(j);

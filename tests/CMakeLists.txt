@@ -40,10 +40,11 @@ include(GoogleTest)
 # OpenMP teams on an oversubscribed machine cost several times their work. Tests that need
 # more threads (determinism, resume) ask for them.
 if(SOILBIN_SANITIZE)
-  # Sanitized runs are slower; leaks of the GL driver and font stack are not ours.
-  gtest_discover_tests(soilbin_tests DISCOVERY_TIMEOUT 120
-    PROPERTIES TIMEOUT 1200
-    ENVIRONMENT "OMP_NUM_THREADS=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer-suppressions.txt:print_suppressions=0;UBSAN_OPTIONS=print_stacktrace=1")
+  # Sanitized runs are slower. The leaks of the GL driver and font stack that are not ours are
+  # suppressed in the binaries themselves (sanitizer_defaults.cpp): a list of variables in
+  # ENVIRONMENT does not survive gtest_discover_tests (only the first one is set).
+  target_sources(soilbin_tests PRIVATE sanitizer_defaults.cpp)
+  gtest_discover_tests(soilbin_tests DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 1200 ENVIRONMENT "OMP_NUM_THREADS=1")
 else()
   gtest_discover_tests(soilbin_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=1")
 endif()
