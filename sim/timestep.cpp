@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "sim/bond_model.hpp"
+
 namespace soilbin {
 
 TimeStepLimits time_step_limits(const Model& model, Data& d) {
@@ -35,17 +37,15 @@ TimeStepLimits time_step_limits(const Model& model, Data& d) {
     k_turn[i] += ks * p.radius[i] * p.radius[i];
     ++touching[i];
   }
-  constexpr double kPi = 3.14159265358979323846;
   for (std::size_t b = 0; b < d.bonds.size(); ++b) {
     if (!d.bonds.intact[b]) continue;
     const Index i = d.bonds.i[b], j = d.bonds.j[b];
-    const double r = model.bond.radius_multiplier * std::min(p.radius[i], p.radius[j]);
-    const double area = kPi * r * r, inertia = 0.25 * area * r * r;
-    const double kb = std::max(model.bond.kn, model.bond.ks) * area;
-    const double kt = std::max(model.bond.kn * inertia, 2.0 * model.bond.ks * inertia);
+    const BondBeam beam = make_bond_beam(model.bond, p.radius[i], p.radius[j]);
+    const double kb = std::max(beam.kn_area, beam.ks_area);
+    const double kt = std::max(beam.kn_inertia, beam.ks_polar);
     k_move[i] += kb; k_move[j] += kb;
-    k_turn[i] += kt + model.bond.ks * area * p.radius[i] * p.radius[i];
-    k_turn[j] += kt + model.bond.ks * area * p.radius[j] * p.radius[j];
+    k_turn[i] += kt + beam.ks_area * p.radius[i] * p.radius[i];
+    k_turn[j] += kt + beam.ks_area * p.radius[j] * p.radius[j];
   }
   TimeStepLimits out{1e300, 1e300};
   for (std::size_t i = 0; i < n; ++i) {
