@@ -28,11 +28,15 @@ int main(int argc, char** argv) {
   long steps = 300;
   int threads = 1;
   double skin = 0.0;  // Verlet skin for the pass, in diameters (0: the scene's)
+  int partial = -1;   // partial list builds: 1 on, 0 off, -1 the default
+  double refresh = -1.0;  // Model::partial_refresh (-1: the default)
   for (int a = 2; a + 1 < argc; a += 2) {
     const std::string key = argv[a];
     if (key == "--steps") steps = std::atol(argv[a + 1]);
     if (key == "--threads") threads = std::atoi(argv[a + 1]);
     if (key == "--skin") skin = std::atof(argv[a + 1]);
+    if (key == "--partial") partial = std::atoi(argv[a + 1]);
+    if (key == "--refresh") refresh = std::atof(argv[a + 1]);
   }
   try {
     omp_set_num_threads(threads);
@@ -51,6 +55,8 @@ int main(int argc, char** argv) {
       model.neighbor_skin = skin * scene.bed.diameter;
       d.lists_stale = true;
     }
+    if (partial >= 0) model.partial_rebuilds = partial != 0;
+    if (refresh >= 0) model.partial_refresh = refresh;
     choose_time_step(model, d, scene.run.dt_factor, scene.dt_requested);
     // Clock starts at 0 with the tool at its carved place.
     d.time = 0.0;
@@ -77,10 +83,11 @@ int main(int argc, char** argv) {
                 100 * times.tools / all, 100 * times.pairs / all, 100 * times.gather / all,
                 100 * times.integrate / all, 100 * times.neighbors / all, 100 * times.pack / all,
                 100 * times.walls / all);
-    std::printf("list rebuilds (%llu): reorder %.1f%%, grid and candidates %.1f%%, history and bonds %.1f%%, "
+    std::printf("list rebuilds (%llu, %llu partial): reorder %.1f%%, grid and candidates %.1f%%, "
                 "incidence %.1f%%, contact laws %.1f%%, walls and copies %.1f%% of all step time\n",
-                static_cast<unsigned long long>(times.rebuilds), 100 * times.reorder / all,
-                100 * times.candidates / all, 100 * times.history / all, 100 * times.incidence / all,
+                static_cast<unsigned long long>(times.rebuilds),
+                static_cast<unsigned long long>(times.partial_rebuilds), 100 * times.reorder / all,
+                100 * times.candidates / all, 100 * times.incidence / all,
                 100 * times.laws / all, 100 * times.wall_lists / all);
     std::size_t bonded = 0;
     for (std::size_t k = 0; k < d.pairs.size(); ++k) bonded += d.pairs.bond[k] >= 0;

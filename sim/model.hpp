@@ -53,6 +53,8 @@ struct Model {
   double dt = 0.0;                 // s; set by choose_time_step or by the user (checked)
   double neighbor_skin = 0.002;    // m, Verlet list margin
   int reorder_every = 20;          // spatial reorder every this many list rebuilds (0: never)
+  bool partial_rebuilds = true;    // rebuild only the rows near particles that used up their skin
+  double partial_refresh = 0.5;    // ... refreshing every particle past this fraction of the trigger
 };
 
 }  // namespace soilbin

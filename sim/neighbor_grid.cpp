@@ -37,21 +37,22 @@ struct Grid {
 // Bins the particles by a parallel counting sort: each thread counts and then places its
 // own contiguous range, so a cell lists its particles in increasing order whatever the
 // thread count. The grid's storage is reused from one build to the next.
-void build_grid(const Particles& p, double skin, int threads, Grid& g) {
+void build_grid(const Particles& p, const Vec3* position, const double* radius, double skin, int threads,
+                Grid& g) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
   double lox = 1e300, loy = 1e300, loz = 1e300, hix = -1e300, hiy = -1e300, hiz = -1e300, rmax = 0.0;
   std::ptrdiff_t first_bad = n;
 #pragma omp parallel for num_threads(threads) schedule(static) \
     reduction(min : lox, loy, loz, first_bad) reduction(max : hix, hiy, hiz, rmax)
   for (std::ptrdiff_t k = 0; k < n; ++k) {
-    const Vec3& x = p.position[k];
+    const Vec3& x = position[k];
     if (!std::isfinite(x.x()) || !std::isfinite(x.y()) || !std::isfinite(x.z()) || x.cwiseAbs().maxCoeff() > 1e6) {
       first_bad = std::min(first_bad, k);
       continue;
     }
     lox = std::min(lox, x.x()); loy = std::min(loy, x.y()); loz = std::min(loz, x.z());
     hix = std::max(hix, x.x()); hiy = std::max(hiy, x.y()); hiz = std::max(hiz, x.z());
-    rmax = std::max(rmax, p.radius[k]);
+    rmax = std::max(rmax, radius[k]);
   }
   if (first_bad < n)
     throw std::runtime_error("particle " + std::to_string(p.id[static_cast<std::size_t>(first_bad)]) +
@@ -79,7 +80,7 @@ void build_grid(const Particles& p, double skin, int threads, Grid& g) {
     const std::ptrdiff_t lo = n * t / nt, hi = n * (t + 1) / nt;
     Index* mine = g.count.data() + static_cast<std::size_t>(t) * cells;
     for (std::ptrdiff_t k = lo; k < hi; ++k) {
-      const Index c = static_cast<Index>(g.cell_at(p.position[k]));
+      const Index c = static_cast<Index>(g.cell_at(position[k]));
       g.cell_of[k] = c;
       ++mine[c];
     }
@@ -105,8 +106,31 @@ void build_grid(const Particles& p, double skin, int threads, Grid& g) {
 
 }  // namespace
 
+namespace {
+
+// The rows a partial build must search: those of particles in the 27 cells about a moved
+// particle's (any pair with a moved particle is among them). `near` is per cell.
+void mark_rows_near_moved(const Grid& g, const std::vector<unsigned char>& moved, std::vector<unsigned char>& near) {
+  const std::size_t cells = g.start.size() - 1;
+  near.assign(cells, 0);
+  for (std::size_t k = 0; k < moved.size(); ++k) {
+    if (!moved[k]) continue;
+    const long home = g.cell_of[k];
+    if (near[static_cast<std::size_t>(home)] == 2) continue;  // its neighbourhood is marked already
+    for (long dz = -1; dz <= 1; ++dz)
+      for (long dy = -1; dy <= 1; ++dy)
+        for (long dx = -1; dx <= 1; ++dx) {
+          unsigned char& c = near[static_cast<std::size_t>(home + (dz * g.ny + dy) * g.nx + dx)];
+          c = std::max<unsigned char>(c, 1);
+        }
+    near[static_cast<std::size_t>(home)] = 2;
+  }
+}
+
+}  // namespace
+
 void build_pair_list(const Particles& p, double skin, const BondList& bonds, const PairList& old,
-                     PairList& out) {
+                     PairList& out, const PartialListBuild* partial) {
   const std::size_t n = p.size();
   if (n == 0) {
     out.resize(0);
@@ -115,7 +139,17 @@ void build_pair_list(const Particles& p, double skin, const BondList& bonds, con
   const int threads = static_cast<std::ptrdiff_t>(n) > parallel_threshold() ? omp_get_max_threads() : 1;
   static thread_local Grid kept_grid;  // the calling thread's, reused
   Grid& g = kept_grid;
-  build_grid(p, skin, threads, g);
+  // A full build searches about the particles where they are; a partial one, where they
+  // were at their last refresh (see PartialListBuild).
+  const Vec3* position = partial ? partial->reference_position.data() : p.position.data();
+  const double* radius = partial ? partial->reference_radius.data() : p.radius.data();
+  build_grid(p, position, radius, skin, threads, g);
+  // A partial build searches only the rows near moved particles and keeps the others' old
+  // candidates (still valid: neither side has moved half the skin since its last search).
+  static thread_local std::vector<unsigned char> kept_near;
+  std::vector<unsigned char>& near = kept_near;
+  if (partial) mark_rows_near_moved(g, partial->moved, near);
+  const unsigned char* search_cell = partial ? near.data() : nullptr;
 
   // Per-thread parts, kept between builds so that a rebuild does not page in fresh memory.
   struct Part {
@@ -145,33 +179,45 @@ void build_pair_list(const Particles& p, double skin, const BondList& bonds, con
         std::lower_bound(bonds.i.begin(), bonds.i.end(), static_cast<Index>(lo)) - bonds.i.begin());
     const Index* start = g.start.data();
     const Index* sorted = g.sorted.data();
-    const Vec3* position = p.position.data();
-    const double* radius = p.radius.data();
     if (found.size() < 64) found.resize(64);
+    // The old list's rows, walked alongside (a partial build copies the unsearched ones).
+    std::size_t old_row = search_cell ? static_cast<std::size_t>(
+        std::lower_bound(old.i.begin(), old.i.end(), static_cast<Index>(lo)) - old.i.begin()) : 0;
     for (std::size_t a = lo; a < hi; ++a) {
-      const Vec3 xa = position[a];
-      const double ra = radius[a] + skin;
       const long home = g.cell_of[a];
-      // Raw writes into `found` (grown when full, which a dense packing never needs) keep
-      // the loop free of calls, so the compiler holds the arrays in registers.
       Index* hit = found.data();
       std::size_t hits = 0;
-      for (long offset_c : row) {
-        const long c = home + offset_c;
-        for (Index s = start[c], e = start[c + 3]; s < e; ++s) {
-          const Index q = sorted[s];
-          if (q <= a) continue;
-          const double reach = ra + radius[q];
-          if ((position[q] - xa).squaredNorm() < reach * reach) {
-            if (hits == found.size()) {
-              found.resize(2 * found.size());
-              hit = found.data();
+      if (search_cell && !search_cell[home]) {
+        while (old_row < old.size() && old.i[old_row] < a) ++old_row;
+        for (; old_row < old.size() && old.i[old_row] == a; ++old_row) {
+          if (hits == found.size()) {
+            found.resize(2 * found.size());
+            hit = found.data();
+          }
+          hit[hits++] = old.j[old_row];
+        }
+      } else {
+        const Vec3 xa = position[a];
+        const double ra = radius[a] + skin;
+        // Raw writes into `found` (grown when full, which a dense packing never needs) keep
+        // the loop free of calls, so the compiler holds the arrays in registers.
+        for (long offset_c : row) {
+          const long c = home + offset_c;
+          for (Index s = start[c], e = start[c + 3]; s < e; ++s) {
+            const Index q = sorted[s];
+            if (q <= a) continue;
+            const double reach = ra + radius[q];
+            if ((position[q] - xa).squaredNorm() < reach * reach) {
+              if (hits == found.size()) {
+                found.resize(2 * found.size());
+                hit = found.data();
+              }
+              hit[hits++] = q;
             }
-            hit[hits++] = q;
           }
         }
+        std::sort(hit, hit + hits);
       }
-      std::sort(hit, hit + hits);
       // Union with a's bonds: a bond stretched beyond the list's reach keeps its pair.
       std::size_t f = 0;
       const Index ia = static_cast<Index>(a);

@@ -24,6 +24,24 @@ double skin_used(const Data& d) {
   return worst;
 }
 
+// Marks the particles a partial build must refresh: those that have used more than `limit`
+// of the skin. Returns how many; their reference positions are reset after the build.
+std::size_t mark_moved(const Data& d, double limit, std::vector<unsigned char>& moved) {
+  // (A non-finite position counts as moved, so that the build reports it.)
+  const Particles& p = d.particles;
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
+  moved.resize(p.size());
+  std::size_t count = 0;
+#pragma omp parallel for schedule(static) reduction(+ : count) if (n > parallel_threshold())
+  for (std::ptrdiff_t k = 0; k < n; ++k) {
+    const double used = (p.position[k] - d.position_at_build[k]).norm() +
+                        std::max(0.0, p.radius[k] - d.radius_at_build[k]);
+    moved[k] = !(used <= limit);
+    count += moved[k];
+  }
+  return count;
+}
+
 }  // namespace
 
 void pack_kinematics(Data& d) {
@@ -59,13 +77,40 @@ void update_neighbors(const Model& model, Data& d, StageTimes* times) {
     t = now;
   };
   if (times) ++times->rebuilds;
-  if (model.reorder_every > 0 && d.list_builds % static_cast<std::uint64_t>(model.reorder_every) == 0)
-    reorder_spatially(d);
+  const bool reorder =
+      model.reorder_every > 0 && d.list_builds % static_cast<std::uint64_t>(model.reorder_every) == 0;
+  // A partial build when a few particles have used up their skin (a tool pushing through a
+  // bed at rest): it searches only about those and keeps the rest of the list. Particles
+  // that have used a good part of their skin are refreshed with them, which postpones the
+  // next trigger. The lists differ from a full build's only by pairs that are apart.
+  bool partial = model.partial_rebuilds && !d.lists_stale && !reorder && d.position_at_build.size() == n &&
+                 d.pairs.size() > 0;
+  if (partial) {
+    const std::size_t moved = mark_moved(d, model.partial_refresh * 0.5 * model.neighbor_skin, d.moved);
+    partial = moved * 8 < n;  // beyond that, a full build costs hardly more
+  }
+  if (reorder) reorder_spatially(d);
   lap(&StageTimes::reorder);
+
+  if (partial) {
+    const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static) if (count > parallel_threshold())
+    for (std::ptrdiff_t k = 0; k < count; ++k)
+      if (d.moved[k]) {
+        d.position_at_build[k] = d.particles.position[k];
+        d.radius_at_build[k] = d.particles.radius[k];
+      }
+    ++d.partial_list_builds;
+    if (times) ++times->partial_rebuilds;
+  } else {
+    d.position_at_build = d.particles.position;
+    d.radius_at_build = d.particles.radius;
+  }
 
   drop_broken_bonds(d);
   sort_bonds(d);
-  build_pair_list(d.particles, model.neighbor_skin, d.bonds, d.pairs, d.spare_pairs);
+  const PartialListBuild refresh{d.moved, d.position_at_build, d.radius_at_build};
+  build_pair_list(d.particles, model.neighbor_skin, d.bonds, d.pairs, d.spare_pairs, partial ? &refresh : nullptr);
   std::swap(d.pairs, d.spare_pairs);
   lap(&StageTimes::candidates);
   d.pair_incidence.build(n, d.pairs.i, d.pairs.j);
@@ -79,8 +124,6 @@ void update_neighbors(const Model& model, Data& d, StageTimes* times) {
   d.wall_contacts = std::move(fresh_walls);
   d.wall_incidence.build_one_sided(n, d.wall_contacts.particle);
 
-  d.position_at_build = d.particles.position;
-  d.radius_at_build = d.particles.radius;
   ++d.list_builds;
   d.lists_stale = false;
   lap(&StageTimes::wall_lists);

@@ -24,7 +24,9 @@ struct Data {
   std::vector<Vec3> position_at_build;
   std::vector<double> radius_at_build;
   std::uint64_t list_builds = 0;
+  std::uint64_t partial_list_builds = 0;  // of list_builds, those that searched only near moved particles
   bool lists_stale = true;       // set after anything changes particles or walls
+  std::vector<unsigned char> moved;  // scratch of a partial build: the particles whose rows it searches
 
   double time = 0.0;
   std::uint64_t step = 0;
@@ -36,8 +38,8 @@ struct Data {
 struct StageTimes {
   double neighbors = 0, pack = 0, pairs = 0, walls = 0, tools = 0, gather = 0, integrate = 0;
   // Inside `neighbors`, on the steps that rebuild the lists.
-  double reorder = 0, candidates = 0, history = 0, incidence = 0, laws = 0, wall_lists = 0;
-  std::uint64_t rebuilds = 0;
+  double reorder = 0, candidates = 0, incidence = 0, laws = 0, wall_lists = 0;
+  std::uint64_t rebuilds = 0, partial_rebuilds = 0;
   double total() const { return neighbors + pack + pairs + walls + tools + gather + integrate; }
 };
 
@@ -49,10 +51,22 @@ void run_steps(const Model& model, Data& data, std::uint64_t steps);
 // Stages (sim/*.cpp). Exposed so that tests and tools can drive them one by one.
 void update_neighbors(const Model& model, Data& data, StageTimes* times = nullptr);  // world.cpp
 void pack_kinematics(Data& data);                                // world.cpp
+// A partial list build. Every particle has a reference position (and radius): where it was
+// when it was last refreshed. The list holds every pair whose references are within
+// r_i + r_j + skin, so it stays valid while no particle is farther than half the skin from
+// its reference. A partial build refreshes the `moved` particles (their references already
+// set to where they are now), searches only the rows that may pair with them, and keeps
+// `old`'s candidates in every other row.
+struct PartialListBuild {
+  const std::vector<unsigned char>& moved;
+  const std::vector<Vec3>& reference_position;
+  const std::vector<double>& reference_radius;
+};
+
 // The pair list (neighbor_grid.cpp): candidate pairs within r_i + r_j + skin, united with the
 // intact bonds (sorted by (i, j)) and given the shear history of the pairs `old` had.
 void build_pair_list(const Particles& p, double skin, const BondList& bonds, const PairList& old,
-                     PairList& out);
+                     PairList& out, const PartialListBuild* partial = nullptr);
 void build_pair_candidates(const Particles& p, double skin, PairList& out);  // no bonds, no history
 void build_wall_candidates(const Model& model, const Particles& p, WallContactList& out);  // walls.cpp
 void reorder_spatially(Data& data);                              // renumber.cpp

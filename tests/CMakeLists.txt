@@ -7,6 +7,7 @@ add_executable(soilbin_tests
   test_bed.cpp
   test_energy.cpp
   test_determinism.cpp
+  test_neighbors.cpp
   test_checkpoint.cpp
   test_timestep.cpp
   test_mesh_contact.cpp
