@@ -17,7 +17,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 // Bump when the procedure changes, so that cached beds made the old way are not reused.
-constexpr int kBedAlgorithmVersion = 3;
+constexpr int kBedAlgorithmVersion = 4;  // 4: partial list builds while settling
 
 double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
