@@ -115,7 +115,7 @@ std::string bed_cache_text(const BedSpec& s, const Model& m) {
     << "damping=" << m.damping.local << "," << m.damping.viscous << "\n"
     << "bond=" << m.bond.kn << "," << m.bond.ks << "," << m.bond.normal_strength << ","
     << m.bond.shear_strength << "," << m.bond.radius_multiplier << "\n"
-    << "lists=" << m.neighbor_skin << "," << m.reorder_every << "\n";
+    << "lists=" << m.neighbor_skin << "," << m.reorder_every << (m.partial_rebuilds ? "" : ",full") << "\n";
   for (const Wall& w : m.walls)
     o << "wall=" << w.name << "," << w.normal.x() << "," << w.normal.y() << "," << w.normal.z() << ","
       << w.offset << "," << w.kn << "," << w.ks << "," << w.friction << "," << w.enabled << "\n";

@@ -54,7 +54,7 @@ struct Model {
   double neighbor_skin = 0.002;    // m, Verlet list margin
   int reorder_every = 20;          // spatial reorder every this many list rebuilds (0: never)
   bool partial_rebuilds = true;    // rebuild only the rows near particles that used up their skin
-  double partial_refresh = 0.25;   // ... refreshing every particle past this fraction of the trigger
+  double partial_refresh = 0.25;   // ... refreshing every particle past this fraction of the trigger (0..1)
 };
 
 }  // namespace soilbin

@@ -86,7 +86,9 @@ void update_neighbors(const Model& model, Data& d, StageTimes* times) {
   bool partial = model.partial_rebuilds && !d.lists_stale && !reorder && d.position_at_build.size() == n &&
                  d.pairs.size() > 0;
   if (partial) {
-    const std::size_t moved = mark_moved(d, model.partial_refresh * 0.5 * model.neighbor_skin, d.moved);
+    // Never above the trigger: the particle that triggered the build must be refreshed.
+    const double refresh = std::min(1.0, std::max(0.0, model.partial_refresh));
+    const std::size_t moved = mark_moved(d, refresh * 0.5 * model.neighbor_skin, d.moved);
     partial = moved * 8 < n;  // beyond that, a full build costs hardly more
   }
   if (reorder) reorder_spatially(d);

@@ -64,6 +64,7 @@ TEST(Neighbors, PartialBuildsKeepEveryPairWithinReach) {
     drive(d, ids);
     step(b.model, d);
     if (s % 5) continue;
+    update_neighbors(b.model, d);  // the lists as the next step will use them
     const Particles& p = d.particles;
     for (std::size_t i = 0; i < p.size(); ++i)
       for (std::size_t j = i + 1; j < p.size(); ++j) {
