@@ -92,6 +92,8 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(times.partial_rebuilds), 100 * times.reorder / all,
                 100 * times.candidates / all, 100 * times.incidence / all,
                 100 * times.laws / all, 100 * times.wall_lists / all);
+    std::printf("rows searched: %.1f %% of all rows over the builds\n",
+                times.rows ? 100.0 * static_cast<double>(times.rows_searched) / static_cast<double>(times.rows) : 0.0);
     std::size_t bonded = 0;
     for (std::size_t k = 0; k < d.pairs.size(); ++k) bonded += d.pairs.bond[k] >= 0;
     std::printf("interactions: %.2f listed pairs, %.2f touching, %.2f bonded per particle\n",

@@ -129,13 +129,14 @@ void mark_rows_near_moved(const Grid& g, const std::vector<unsigned char>& moved
 
 }  // namespace
 
-void build_pair_list(const Particles& p, double skin, const BondList& bonds, const PairList& old,
-                     PairList& out, const PartialListBuild* partial) {
+std::size_t build_pair_list(const Particles& p, double skin, const BondList& bonds, const PairList& old,
+                            PairList& out, const PartialListBuild* partial) {
   const std::size_t n = p.size();
   if (n == 0) {
     out.resize(0);
-    return;
+    return 0;
   }
+  std::size_t copied = 0;  // rows kept from `old`
   const int threads = static_cast<std::ptrdiff_t>(n) > parallel_threshold() ? omp_get_max_threads() : 1;
   static thread_local Grid kept_grid;  // the calling thread's, reused
   Grid& g = kept_grid;
@@ -165,7 +166,7 @@ void build_pair_list(const Particles& p, double skin, const BondList& bonds, con
   long row[9];
   for (int k = 0; k < 9; ++k) row[k] = ((k / 3 - 1) * g.ny + (k % 3 - 1)) * g.nx - 1;
 
-#pragma omp parallel num_threads(threads)
+#pragma omp parallel num_threads(threads) reduction(+ : copied)
   {
     const int t = omp_get_thread_num();
     const int nt = omp_get_num_threads();
@@ -188,6 +189,7 @@ void build_pair_list(const Particles& p, double skin, const BondList& bonds, con
       Index* hit = found.data();
       std::size_t hits = 0;
       if (search_cell && !search_cell[home]) {
+        ++copied;
         while (old_row < old.size() && old.i[old_row] < a) ++old_row;
         for (; old_row < old.size() && old.i[old_row] == a; ++old_row) {
           if (hits == found.size()) {
@@ -261,6 +263,7 @@ void build_pair_list(const Particles& p, double skin, const BondList& bonds, con
       out.shear[k] = o < old.size() && old.i[o] == i && old.j[o] == j ? old.shear[o] : Vec3::Zero();
     }
   }
+  return n - copied;
 }
 
 void build_pair_candidates(const Particles& p, double skin, PairList& out) {

@@ -112,7 +112,12 @@ void update_neighbors(const Model& model, Data& d, StageTimes* times) {
   drop_broken_bonds(d);
   sort_bonds(d);
   const PartialListBuild refresh{d.moved, d.position_at_build, d.radius_at_build};
-  build_pair_list(d.particles, model.neighbor_skin, d.bonds, d.pairs, d.spare_pairs, partial ? &refresh : nullptr);
+  const std::size_t searched =
+      build_pair_list(d.particles, model.neighbor_skin, d.bonds, d.pairs, d.spare_pairs, partial ? &refresh : nullptr);
+  if (times) {
+    times->rows_searched += searched;
+    times->rows += n;
+  }
   std::swap(d.pairs, d.spare_pairs);
   lap(&StageTimes::candidates);
   d.pair_incidence.build(n, d.pairs.i, d.pairs.j);

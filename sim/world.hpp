@@ -39,7 +39,7 @@ struct StageTimes {
   double neighbors = 0, pack = 0, pairs = 0, walls = 0, tools = 0, gather = 0, integrate = 0;
   // Inside `neighbors`, on the steps that rebuild the lists.
   double reorder = 0, candidates = 0, incidence = 0, laws = 0, wall_lists = 0;
-  std::uint64_t rebuilds = 0, partial_rebuilds = 0;
+  std::uint64_t rebuilds = 0, partial_rebuilds = 0, rows_searched = 0, rows = 0;
   double total() const { return neighbors + pack + pairs + walls + tools + gather + integrate; }
 };
 
@@ -65,8 +65,9 @@ struct PartialListBuild {
 
 // The pair list (neighbor_grid.cpp): candidate pairs within r_i + r_j + skin, united with the
 // intact bonds (sorted by (i, j)) and given the shear history of the pairs `old` had.
-void build_pair_list(const Particles& p, double skin, const BondList& bonds, const PairList& old,
-                     PairList& out, const PartialListBuild* partial = nullptr);
+// Returns how many rows were searched (all of them in a full build).
+std::size_t build_pair_list(const Particles& p, double skin, const BondList& bonds, const PairList& old,
+                            PairList& out, const PartialListBuild* partial = nullptr);
 void build_pair_candidates(const Particles& p, double skin, PairList& out);  // no bonds, no history
 void build_wall_candidates(const Model& model, const Particles& p, WallContactList& out);  // walls.cpp
 void reorder_spatially(Data& data);                              // renumber.cpp
