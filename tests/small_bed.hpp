@@ -28,4 +28,21 @@ inline Model bed_model(const BedSpec& s) {
   return m;
 }
 
+// The small bed made quickly (a short expansion, settling capped), for tests that need a
+// packed, bonded bed rather than a well-settled one.
+struct SmallBed {
+  Model model;
+  Data data;
+};
+
+inline SmallBed quick_small_bed(std::uint64_t max_settle_steps) {
+  BedSpec spec = small_bed_spec();
+  spec.expand_steps = 800;
+  spec.max_settle_steps = max_settle_steps;
+  SmallBed b;
+  b.model = bed_model(spec);
+  build_bed(spec, b.model, b.data);
+  return b;
+}
+
 }  // namespace soilbin::testing

@@ -16,18 +16,10 @@ using namespace soilbin::testing;
 
 namespace {
 
-struct Fixture {
-  Model model;
-  Data data;
-};
+using Fixture = SmallBed;
 
 Fixture shaken_bed() {
-  BedSpec spec = small_bed_spec();
-  spec.expand_steps = 800;
-  spec.max_settle_steps = 1000;
-  Fixture f;
-  f.model = bed_model(spec);
-  build_bed(spec, f.model, f.data);
+  Fixture f = quick_small_bed(1000);
   for (std::size_t k = 0; k < f.data.particles.size(); ++k)
     if (f.data.particles.position[k].x() < 0.05) f.data.particles.set_velocity(static_cast<Index>(k), Vec3(0.3, 0, 0));
   return f;

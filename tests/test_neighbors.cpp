@@ -14,20 +14,9 @@ using namespace soilbin::testing;
 
 namespace {
 
-struct Bed {
-  Model model;
-  Data data;
-};
+using Bed = SmallBed;
 
-Bed settled_bed() {
-  BedSpec spec = small_bed_spec();
-  spec.expand_steps = 800;
-  spec.max_settle_steps = 1500;
-  Bed b;
-  b.model = bed_model(spec);
-  build_bed(spec, b.model, b.data);
-  return b;
-}
+Bed settled_bed() { return quick_small_bed(1500); }
 
 // A few particles near the top are driven through the bed like a tool's point: the rest
 // stays nearly at rest, which is the case partial builds are for.
