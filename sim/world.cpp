@@ -10,17 +10,19 @@ namespace soilbin {
 
 namespace {
 
-// Largest displacement plus radius growth since the lists were built.
+// How much of its skin particle k has used: displacement plus radius growth since its reference.
+inline double skin_used_by(const Data& d, std::ptrdiff_t k) {
+  const Particles& p = d.particles;
+  return (p.position[k] - d.position_at_build[k]).norm() + std::max(0.0, p.radius[k] - d.radius_at_build[k]);
+}
+
+// The most any particle has used.
 double skin_used(const Data& d) {
   const Particles& p = d.particles;
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
   double worst = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : worst) if (n > parallel_threshold())
-  for (std::ptrdiff_t k = 0; k < n; ++k) {
-    const double moved = (p.position[k] - d.position_at_build[k]).norm();
-    const double grown = std::max(0.0, p.radius[k] - d.radius_at_build[k]);
-    worst = std::max(worst, moved + grown);
-  }
+  for (std::ptrdiff_t k = 0; k < n; ++k) worst = std::max(worst, skin_used_by(d, k));
   return worst;
 }
 
@@ -34,9 +36,7 @@ std::size_t mark_moved(const Data& d, double limit, std::vector<unsigned char>& 
   std::size_t count = 0;
 #pragma omp parallel for schedule(static) reduction(+ : count) if (n > parallel_threshold())
   for (std::ptrdiff_t k = 0; k < n; ++k) {
-    const double used = (p.position[k] - d.position_at_build[k]).norm() +
-                        std::max(0.0, p.radius[k] - d.radius_at_build[k]);
-    moved[k] = !(used <= limit);
+    moved[k] = !(skin_used_by(d, k) <= limit);
     count += moved[k];
   }
   return count;
@@ -111,9 +111,9 @@ void update_neighbors(const Model& model, Data& d, StageTimes* times) {
 
   drop_broken_bonds(d);
   sort_bonds(d);
-  const PartialListBuild refresh{d.moved, d.position_at_build, d.radius_at_build};
-  const std::size_t searched =
-      build_pair_list(d.particles, model.neighbor_skin, d.bonds, d.pairs, d.spare_pairs, partial ? &refresh : nullptr);
+  const PartialListBuild references{d.moved, d.position_at_build, d.radius_at_build};
+  const std::size_t searched = build_pair_list(d.particles, model.neighbor_skin, d.bonds, d.pairs, d.spare_pairs,
+                                               partial ? &references : nullptr);
   if (times) {
     times->rows_searched += searched;
     times->rows += n;
