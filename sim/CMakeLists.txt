@@ -5,6 +5,7 @@ add_library(soilbin_sim STATIC
   bonds.cpp
   checkpoint.cpp
   pair_force.cpp
+  pair_force_avx2.cpp
   contact_list.cpp
   damping_integrate.cpp
   gather.cpp

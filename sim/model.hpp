@@ -55,6 +55,7 @@ struct Model {
   int reorder_every = 20;          // spatial reorder every this many list rebuilds (0: never)
   bool partial_rebuilds = true;    // rebuild only the rows near particles that used up their skin
   double partial_refresh = 0.25;   // ... refreshing every particle past this fraction of the trigger (0..1)
+  bool vector_kernels = true;      // the AVX2 pair kernel where the CPU has it (the same bytes as the scalar one)
 };
 
 }  // namespace soilbin

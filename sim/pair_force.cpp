@@ -5,6 +5,7 @@
 
 #include "sim/bond_model.hpp"
 #include "sim/contact_model.hpp"
+#include "sim/pair_kernel.hpp"
 #include "sim/parallel.hpp"
 #include "sim/world.hpp"
 
@@ -79,65 +80,28 @@ void compute_pair_laws(const Model& model, Data& d) {
 }
 
 void compute_pair_forces(const Model& model, Data& d) {
-  PairList& pl = d.pairs;
-  BondList& bonds = d.bonds;
-  const Kinematics* kin = d.kinematics.data();
-  const double dt = model.dt;
-  const std::ptrdiff_t m = static_cast<std::ptrdiff_t>(pl.size());
-  const std::uint32_t classes = pl.law_classes;
+  const PairKernel kernel(model, d);
+  // Fixed chunks (a multiple of the vector width), so that the work does not depend on
+  // the thread count; each chunk is computed four pairs at a time where AVX2 is there.
+  constexpr std::ptrdiff_t kChunk = 512;
+  const std::ptrdiff_t m = kernel.size;
+  const std::ptrdiff_t chunks = (m + kChunk - 1) / kChunk;
+  const bool vector = model.vector_kernels && pair_forces_avx2_available();
   std::size_t broken_now = 0;
 #pragma omp parallel for schedule(static) reduction(+ : broken_now) if (m > parallel_threshold())
-  for (std::ptrdiff_t k = 0; k < m; ++k) {
-    // The partner's line is the latency that bounds this loop: ask for it early.
-    if (k + kPrefetchDistance < m) __builtin_prefetch(&kin[pl.j[k + kPrefetchDistance]]);
-    const Kinematics& a = kin[pl.i[k]];
-    const Kinematics& b = kin[pl.j[k]];
-    PairResult& out = pl.result[k];
-    const Vec3 delta(b.x - a.x, b.y - a.y, b.z - a.z);
-    const double reach = a.r + b.r;
-    const double dist2 = delta.squaredNorm();
-    const std::int32_t bond = pl.bond[k];
-    const bool bonded = bond >= 0 && bonds.intact[bond];
-    const bool touching = dist2 < reach * reach;
-    if (!touching) {
-      // Apart: the shear spring is forgotten, as in PFC.
-      pl.shear[k].setZero();
-      pl.normal_force[k] = 0.0;
-      if (!bonded) {
-        // Cleared only when needed (most listed pairs stay apart, and stay zero).
-        if ((out.force_on_i.array() != 0.0f).any() || (out.torque_on_i.array() != 0.0f).any() ||
-            (out.torque_on_j.array() != 0.0f).any())
-          out = PairResult{};
-        continue;
-      }
+  for (std::ptrdiff_t c = 0; c < chunks; ++c) {
+    const std::ptrdiff_t begin = c * kChunk, end = std::min(m, begin + kChunk);
+    if (vector) {
+      broken_now += pair_forces_avx2(kernel, begin, end);
+      continue;
     }
-    const double dist = std::sqrt(dist2);
-    const Vec3 n = delta * (1.0 / dist);
-    const double overlap = reach - dist;  // negative across a bond's gap
-    // The contact point, and a bond's centre, sit mid-way through the overlap (or gap).
-    const double arm_i = a.r - 0.5 * overlap;
-    const double arm_j = b.r - 0.5 * overlap;
-    const PairLaw& law = classes ? pl.law[a.law_class * classes + b.law_class] : pl.law[k];
-    const Vec3 v_rel = (b.velocity() - b.spin().cross(arm_j * n)) - (a.velocity() + a.spin().cross(arm_i * n));
-    Vec3 f = Vec3::Zero(), moment = Vec3::Zero();
-    if (touching) f = linear_contact_force(law.contact, n, overlap, v_rel, dt, pl.shear[k], pl.normal_force[k]);
-    if (bonded) {
-      Vec3 bond_force, bond_moment;
-      if (parallel_bond_step(law.beam, bonds, static_cast<std::size_t>(bond), n, v_rel, (b.spin() - a.spin()) * dt,
-                             dt, bond_force, bond_moment)) {
-        f += bond_force;
-        moment = bond_moment;
-      } else {
-        bonds.intact[bond] = 0;
-        ++broken_now;
-      }
+    for (std::ptrdiff_t k = begin; k < end; ++k) {
+      // The partner's line is the latency that bounds this loop: ask for it early.
+      if (k + kPrefetchDistance < m) __builtin_prefetch(&kernel.kin[kernel.j[k + kPrefetchDistance]]);
+      broken_now += pair_force(kernel, k);
     }
-    const Vec3 n_cross_f = n.cross(f);
-    out.force_on_i = f.cast<float>();
-    out.torque_on_i = (arm_i * n_cross_f + moment).cast<float>();
-    out.torque_on_j = (arm_j * n_cross_f - moment).cast<float>();
   }
-  bonds.broken_total += broken_now;
+  d.bonds.broken_total += broken_now;
 }
 
 }  // namespace soilbin

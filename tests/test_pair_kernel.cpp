@@ -1,0 +1,114 @@
+// The AVX2 pair kernel must give the scalar kernel's bytes: the same contact and bond
+// forces, shear histories, bond states and breakages, step after step, on a bonded bed
+// torn by particles driven through it (sliding contacts, stretched and broken bonds).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+#include <utility>
+
+#include "sim/pair_kernel.hpp"
+#include "tests/small_bed.hpp"
+
+using namespace soilbin;
+using namespace soilbin::testing;
+
+namespace {
+
+// The few particles nearest the top of one end, driven through the bed like a tool's point.
+std::vector<std::uint64_t> driven_ids(const Data& d) {
+  std::vector<std::pair<double, std::uint64_t>> order;
+  for (std::size_t k = 0; k < d.particles.size(); ++k)
+    order.emplace_back(-d.particles.position[k].z() + 2.0 * d.particles.position[k].x(), d.particles.id[k]);
+  std::sort(order.begin(), order.end());
+  return {order[0].second, order[1].second, order[2].second, order[3].second};
+}
+
+void drive(Data& d, const std::vector<std::uint64_t>& ids) {
+  for (std::size_t k = 0; k < d.particles.size(); ++k)
+    if (std::find(ids.begin(), ids.end(), d.particles.id[k]) != ids.end())
+      d.particles.set_velocity(static_cast<Index>(k), Vec3(1.5, 0.2, -0.3));
+}
+
+struct Coverage {
+  std::size_t sliding = 0, stretched_bonds = 0;  // over all steps
+};
+
+// Contacts at the Coulomb limit and bonded pairs apart, this step: the branches the
+// comparison must have gone through to mean anything.
+void count(const Data& d, Coverage& seen) {
+  const PairList& pl = d.pairs;
+  const Particles& p = d.particles;
+  for (std::size_t k = 0; k < pl.size(); ++k) {
+    const double fn = pl.normal_force[k];
+    const double mu = std::min(p.friction[pl.i[k]], p.friction[pl.j[k]]);
+    if (fn > 0.0 && pl.shear[k].norm() >= 0.999 * mu * fn) ++seen.sliding;
+    const std::int32_t b = pl.bond[k];
+    if (b >= 0 && d.bonds.intact[b] && fn == 0.0) ++seen.stretched_bonds;
+  }
+}
+
+bool same_pair_state(const Data& a, const Data& b) {
+  const PairList& x = a.pairs;
+  const PairList& y = b.pairs;
+  if (x.size() != y.size()) return false;
+  return same_bytes(x.shear, y.shear) && same_bytes(x.normal_force, y.normal_force) &&
+         std::memcmp(x.result.data(), y.result.data(), x.result.size() * sizeof(PairResult)) == 0;
+}
+
+bool same_bond_state(const BondList& a, const BondList& b) {
+  return same_bytes(a.normal_force, b.normal_force) && same_bytes(a.shear_force, b.shear_force) &&
+         same_bytes(a.twist_moment, b.twist_moment) && same_bytes(a.bend_moment, b.bend_moment) &&
+         same_bytes(a.intact, b.intact) && a.broken_total == b.broken_total;
+}
+
+// Runs the scalar and the vector kernel side by side, comparing every step.
+void expect_same_bytes(SmallBed bed, bool expect_classes) {
+  // Weaker bonds than the paper's, so that the driven particles break many.
+  bed.model.bond.normal_strength *= 0.05;
+  bed.model.bond.shear_strength *= 0.05;
+  SmallBed scalar = bed, vector = std::move(bed);
+  scalar.model.vector_kernels = false;
+  vector.model.vector_kernels = true;
+  const std::vector<std::uint64_t> ids = driven_ids(scalar.data);
+  const std::size_t broken_before = scalar.data.bonds.broken_total;
+  Coverage seen;
+  for (int s = 0; s < 400; ++s) {
+    drive(scalar.data, ids);
+    drive(vector.data, ids);
+    step(scalar.model, scalar.data);
+    step(vector.model, vector.data);
+    ASSERT_TRUE(same_pair_state(scalar.data, vector.data)) << "pair forces differ at step " << s;
+    ASSERT_TRUE(same_bond_state(scalar.data.bonds, vector.data.bonds)) << "bonds differ at step " << s;
+    count(scalar.data, seen);
+  }
+  EXPECT_TRUE(same_bytes(scalar.data.particles.position, vector.data.particles.position));
+  EXPECT_TRUE(same_bytes(scalar.data.particles.spin, vector.data.particles.spin));
+  EXPECT_EQ(scalar.data.pairs.law_classes > 0, expect_classes);
+  std::printf("%zu particles, %zu pairs; over the run: %zu bonds broke, %zu sliding contacts, %zu bonds apart\n",
+              scalar.data.particles.size(), scalar.data.pairs.size(), scalar.data.bonds.broken_total - broken_before,
+              seen.sliding, seen.stretched_bonds);
+  EXPECT_GT(scalar.data.bonds.broken_total - broken_before, 10u) << "no bond broke: the breakage path is untested";
+  EXPECT_GT(seen.sliding, 100u) << "no contact slid: the Coulomb path is untested";
+  EXPECT_GT(seen.stretched_bonds, 100u) << "no bond stretched apart: the gap path is untested";
+}
+
+}  // namespace
+
+TEST(PairKernel, VectorGivesTheScalarBytesWithPerPairLaws) {
+  if (!pair_forces_avx2_available()) GTEST_SKIP() << "this CPU has no AVX2";
+  SmallBed bed = quick_small_bed(1500);  // a spread of sizes: one law per pair
+  expect_same_bytes(std::move(bed), false);
+}
+
+TEST(PairKernel, VectorGivesTheScalarBytesWithLawClasses) {
+  if (!pair_forces_avx2_available()) GTEST_SKIP() << "this CPU has no AVX2";
+  BedSpec spec = small_bed_spec();
+  spec.diameter_spread = 0.0;  // one size: a table of law classes
+  spec.expand_steps = 800;
+  spec.max_settle_steps = 1500;
+  SmallBed bed;
+  bed.model = bed_model(spec);
+  build_bed(spec, bed.model, bed.data);
+  expect_same_bytes(std::move(bed), true);
+}
