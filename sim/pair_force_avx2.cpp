@@ -1,9 +1,9 @@
 // The pair kernel four pairs at a time (AVX2, double precision). Every lane does exactly
 // the operations of pair_force (sim/pair_kernel.hpp) in the same order, without fused
 // multiply-adds, so the bytes are the same as the scalar kernel's (tests/test_pair_kernel.cpp).
-// Only this file's own functions are compiled for AVX2 (by a target pragma that comes after
-// every include), so the library still runs on any x86-64 and the shared inline code is
-// compiled once, for the baseline.
+// Only this file's own functions are compiled for AVX2 (each marked SOILBIN_AVX2; gcc and
+// clang both take the attribute), so the library still runs on any x86-64 and the shared
+// inline code is compiled once, for the baseline.
 #include <algorithm>
 #include <cstddef>
 #include <cstring>
@@ -22,8 +22,7 @@ bool pair_forces_avx2_available() {
 
 }  // namespace soilbin
 
-#pragma GCC push_options
-#pragma GCC target("avx2")
+#define SOILBIN_AVX2 __attribute__((target("avx2")))
 
 namespace soilbin {
 
@@ -35,37 +34,37 @@ struct V3 {
   D4 x, y, z;
 };
 
-inline D4 splat(double v) { return _mm256_set1_pd(v); }
-inline V3 operator+(const V3& a, const V3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-inline V3 operator-(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-inline V3 operator*(D4 s, const V3& a) { return {s * a.x, s * a.y, s * a.z}; }
-inline V3 operator*(const V3& a, D4 s) { return {a.x * s, a.y * s, a.z * s}; }
+SOILBIN_AVX2 inline D4 splat(double v) { return _mm256_set1_pd(v); }
+SOILBIN_AVX2 inline V3 operator+(const V3& a, const V3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+SOILBIN_AVX2 inline V3 operator-(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+SOILBIN_AVX2 inline V3 operator*(D4 s, const V3& a) { return {s * a.x, s * a.y, s * a.z}; }
+SOILBIN_AVX2 inline V3 operator*(const V3& a, D4 s) { return {a.x * s, a.y * s, a.z * s}; }
 // Eigen's order for three terms: (x + y) + z.
-inline D4 dot(const V3& a, const V3& b) { return (a.x * b.x + a.y * b.y) + a.z * b.z; }
-inline D4 squared_norm(const V3& a) { return (a.x * a.x + a.y * a.y) + a.z * a.z; }
-inline V3 cross(const V3& a, const V3& b) {
+SOILBIN_AVX2 inline D4 dot(const V3& a, const V3& b) { return (a.x * b.x + a.y * b.y) + a.z * b.z; }
+SOILBIN_AVX2 inline D4 squared_norm(const V3& a) { return (a.x * a.x + a.y * a.y) + a.z * a.z; }
+SOILBIN_AVX2 inline V3 cross(const V3& a, const V3& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 // Lane by lane: yes where mask is set, otherwise no.
-inline D4 select(D4 mask, D4 yes, D4 no) { return _mm256_blendv_pd(no, yes, mask); }
-inline V3 select(D4 mask, const V3& yes, const V3& no) {
+SOILBIN_AVX2 inline D4 select(D4 mask, D4 yes, D4 no) { return _mm256_blendv_pd(no, yes, mask); }
+SOILBIN_AVX2 inline V3 select(D4 mask, const V3& yes, const V3& no) {
   return {select(mask, yes.x, no.x), select(mask, yes.y, no.y), select(mask, yes.z, no.z)};
 }
-inline D4 less(D4 a, D4 b) { return _mm256_cmp_pd(a, b, _CMP_LT_OQ); }
-inline D4 less_equal(D4 a, D4 b) { return _mm256_cmp_pd(a, b, _CMP_LE_OQ); }
-inline D4 greater(D4 a, D4 b) { return _mm256_cmp_pd(a, b, _CMP_GT_OQ); }
-inline D4 greater_equal(D4 a, D4 b) { return _mm256_cmp_pd(a, b, _CMP_GE_OQ); }
-inline D4 equal(D4 a, D4 b) { return _mm256_cmp_pd(a, b, _CMP_EQ_OQ); }
-inline D4 either(D4 a, D4 b) { return _mm256_or_pd(a, b); }
+SOILBIN_AVX2 inline D4 less(D4 a, D4 b) { return _mm256_cmp_pd(a, b, _CMP_LT_OQ); }
+SOILBIN_AVX2 inline D4 less_equal(D4 a, D4 b) { return _mm256_cmp_pd(a, b, _CMP_LE_OQ); }
+SOILBIN_AVX2 inline D4 greater(D4 a, D4 b) { return _mm256_cmp_pd(a, b, _CMP_GT_OQ); }
+SOILBIN_AVX2 inline D4 greater_equal(D4 a, D4 b) { return _mm256_cmp_pd(a, b, _CMP_GE_OQ); }
+SOILBIN_AVX2 inline D4 equal(D4 a, D4 b) { return _mm256_cmp_pd(a, b, _CMP_EQ_OQ); }
+SOILBIN_AVX2 inline D4 either(D4 a, D4 b) { return _mm256_or_pd(a, b); }
 
 // Four stored vectors, lane l from v[l].
-inline V3 load(const Vec3* v0, const Vec3* v1, const Vec3* v2, const Vec3* v3) {
+SOILBIN_AVX2 inline V3 load(const Vec3* v0, const Vec3* v1, const Vec3* v2, const Vec3* v3) {
   return {_mm256_set_pd(v3->x(), v2->x(), v1->x(), v0->x()), _mm256_set_pd(v3->y(), v2->y(), v1->y(), v0->y()),
           _mm256_set_pd(v3->z(), v2->z(), v1->z(), v0->z())};
 }
 
 // Four consecutive vectors (twelve doubles, x y z x y z ...) into lanes, and back.
-inline V3 load_consecutive(const Vec3* v) {
+SOILBIN_AVX2 inline V3 load_consecutive(const Vec3* v) {
   static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 is three packed doubles");
   const double* p = v->data();
   const D4 m0 = _mm256_loadu_pd(p), m1 = _mm256_loadu_pd(p + 4), m2 = _mm256_loadu_pd(p + 8);
@@ -75,7 +74,7 @@ inline V3 load_consecutive(const Vec3* v) {
   return {_mm256_shuffle_pd(t0, t1, 0xA), _mm256_shuffle_pd(t0, t2, 0x5), _mm256_shuffle_pd(t1, t2, 0xA)};
 }
 
-inline void store_consecutive(const V3& v, Vec3* out) {
+SOILBIN_AVX2 inline void store_consecutive(const V3& v, Vec3* out) {
   double* p = out->data();
   const D4 t0 = _mm256_shuffle_pd(v.x, v.y, 0x0);  // x0 y0 x2 y2
   const D4 t1 = _mm256_shuffle_pd(v.z, v.x, 0xA);  // z0 x1 z2 x3
@@ -87,7 +86,7 @@ inline void store_consecutive(const V3& v, Vec3* out) {
 
 struct Lanes {
   alignas(32) double x[4], y[4], z[4];
-  explicit Lanes(const V3& v) {
+  SOILBIN_AVX2 explicit Lanes(const V3& v) {
     _mm256_store_pd(x, v.x);
     _mm256_store_pd(y, v.y);
     _mm256_store_pd(z, v.z);
@@ -96,7 +95,7 @@ struct Lanes {
 };
 
 // A lane mask from the bits of movemask (bit l set: lane l).
-inline D4 lane_mask(int bits) {
+SOILBIN_AVX2 inline D4 lane_mask(int bits) {
   const __m256i lane_bit = _mm256_set_epi64x(8, 4, 2, 1);
   return _mm256_castsi256_pd(
       _mm256_cmpgt_epi64(_mm256_and_si256(_mm256_set1_epi64x(bits), lane_bit), _mm256_setzero_si256()));
@@ -105,14 +104,13 @@ inline D4 lane_mask(int bits) {
 // Four consecutive result slots (nine floats each). The doubles round to nearest, as
 // static_cast<float> does. An inactive lane (apart, not bonded) is left to pair_apart, which
 // clears a slot only when it is not zero already (a -0 from an earlier step stays -0).
-inline void store_results(const PairKernel& c, std::ptrdiff_t k, int active_bits, const V3& force,
+SOILBIN_AVX2 inline void store_results(const PairKernel& c, std::ptrdiff_t k, int active_bits, const V3& force,
                           const V3& torque_i, const V3& torque_j) {
   static_assert(sizeof(PairResult) == 9 * sizeof(float), "PairResult is nine floats");
-  auto narrow = [](D4 v) { return _mm256_cvtpd_ps(v); };
-  __m128 r0 = narrow(force.x), r1 = narrow(force.y), r2 = narrow(force.z), r3 = narrow(torque_i.x);
-  __m128 s0 = narrow(torque_i.y), s1 = narrow(torque_i.z), s2 = narrow(torque_j.x), s3 = narrow(torque_j.y);
+  __m128 r0 = _mm256_cvtpd_ps(force.x), r1 = _mm256_cvtpd_ps(force.y), r2 = _mm256_cvtpd_ps(force.z), r3 = _mm256_cvtpd_ps(torque_i.x);
+  __m128 s0 = _mm256_cvtpd_ps(torque_i.y), s1 = _mm256_cvtpd_ps(torque_i.z), s2 = _mm256_cvtpd_ps(torque_j.x), s3 = _mm256_cvtpd_ps(torque_j.y);
   alignas(16) float last[4];
-  _mm_store_ps(last, narrow(torque_j.z));
+  _mm_store_ps(last, _mm256_cvtpd_ps(torque_j.z));
   _MM_TRANSPOSE4_PS(r0, r1, r2, r3);  // now lane by lane: fx fy fz tix
   _MM_TRANSPOSE4_PS(s0, s1, s2, s3);  // tiy tiz tjx tjy
   float* base = reinterpret_cast<float*>(c.result + k);
@@ -135,7 +133,7 @@ struct KinematicsLanes {
   alignas(16) std::uint32_t law_class[4];
 };
 
-inline KinematicsLanes load_kinematics(const Kinematics* kin, const Index* index) {
+SOILBIN_AVX2 inline KinematicsLanes load_kinematics(const Kinematics* kin, const Index* index) {
   const Kinematics& k0 = kin[index[0]];
   const Kinematics& k1 = kin[index[1]];
   const Kinematics& k2 = kin[index[2]];
@@ -176,7 +174,7 @@ struct LawLanes {
 constexpr int kLawDoubles = static_cast<int>(sizeof(PairLaw) / sizeof(double));
 static_assert(sizeof(PairLaw) == 13 * sizeof(double), "PairLaw is 13 doubles, read by index");
 
-inline LawLanes load_laws(const PairLaw* law, const std::size_t* index) {
+SOILBIN_AVX2 inline LawLanes load_laws(const PairLaw* law, const std::size_t* index) {
   LawLanes out;
   D4* fields[13] = {&out.kn,       &out.ks,       &out.friction,   &out.normal_damping, &out.shear_damping,
                     &out.kn_area,  &out.ks_area,  &out.ks_polar,   &out.kn_inertia,     &out.inv_area,
@@ -195,7 +193,7 @@ inline LawLanes load_laws(const PairLaw* law, const std::size_t* index) {
 }
 
 // rotate_into_plane (sim/vec.hpp), lane by lane, its branches as selections.
-inline V3 rotate_into_plane(const V3& stored, const V3& n) {
+SOILBIN_AVX2 inline V3 rotate_into_plane(const V3& stored, const V3& n) {
   const D4 one = splat(1.0);
   const D4 along = dot(n, stored);
   const D4 old2 = squared_norm(stored);
@@ -209,7 +207,7 @@ inline V3 rotate_into_plane(const V3& stored, const V3& n) {
 }
 
 // Pairs k .. k+3. Returns how many bonds broke.
-std::size_t pair_block(const PairKernel& c, std::ptrdiff_t k) {
+SOILBIN_AVX2 std::size_t pair_block(const PairKernel& c, std::ptrdiff_t k) {
   const std::int32_t* bond = c.bond + k;
   int bonded_bits = 0;
   for (int l = 0; l < 4; ++l)
@@ -352,7 +350,7 @@ std::size_t pair_block(const PairKernel& c, std::ptrdiff_t k) {
 
 }  // namespace
 
-std::size_t pair_forces_avx2(const PairKernel& c, std::ptrdiff_t begin, std::ptrdiff_t end) {
+SOILBIN_AVX2 std::size_t pair_forces_avx2(const PairKernel& c, std::ptrdiff_t begin, std::ptrdiff_t end) {
   std::size_t broke = 0;
   std::ptrdiff_t k = begin;
   for (; k + 4 <= end; k += 4) {
@@ -367,7 +365,7 @@ std::size_t pair_forces_avx2(const PairKernel& c, std::ptrdiff_t begin, std::ptr
 
 }  // namespace soilbin
 
-#pragma GCC pop_options
+#undef SOILBIN_AVX2
 
 #else  // no AVX2 kernel in this build
 
