@@ -4,9 +4,7 @@
 // Only this file's own functions are compiled for AVX2 (each marked SOILBIN_AVX2; gcc and
 // clang both take the attribute), so the library still runs on any x86-64 and the shared
 // inline code is compiled once, for the baseline.
-#include <algorithm>
 #include <cstddef>
-#include <cstring>
 
 #include "sim/pair_kernel.hpp"
 
@@ -39,7 +37,8 @@ SOILBIN_AVX2 inline V3 operator+(const V3& a, const V3& b) { return {a.x + b.x, 
 SOILBIN_AVX2 inline V3 operator-(const V3& a, const V3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 SOILBIN_AVX2 inline V3 operator*(D4 s, const V3& a) { return {s * a.x, s * a.y, s * a.z}; }
 SOILBIN_AVX2 inline V3 operator*(const V3& a, D4 s) { return {a.x * s, a.y * s, a.z * s}; }
-// Eigen's order for three terms: (x + y) + z.
+// The order of Eigen's three-term sums on x86-64 (SSE2 packets): (x + y) + z. (Eigen without
+// vectorization would sum x + (y + z); tests/test_pair_kernel.cpp would say so.)
 SOILBIN_AVX2 inline D4 dot(const V3& a, const V3& b) { return (a.x * b.x + a.y * b.y) + a.z * b.z; }
 SOILBIN_AVX2 inline D4 squared_norm(const V3& a) { return (a.x * a.x + a.y * a.y) + a.z * a.z; }
 SOILBIN_AVX2 inline V3 cross(const V3& a, const V3& b) {
@@ -173,6 +172,10 @@ struct LawLanes {
 
 constexpr int kLawDoubles = static_cast<int>(sizeof(PairLaw) / sizeof(double));
 static_assert(sizeof(PairLaw) == 13 * sizeof(double), "PairLaw is 13 doubles, read by index");
+static_assert(offsetof(PairLaw, contact) == 0 && offsetof(PairLaw, beam) == 5 * sizeof(double) &&
+                  offsetof(LinearContact, shear_damping) == 4 * sizeof(double) &&
+                  offsetof(BondBeam, shear_strength) == 7 * sizeof(double),
+              "PairLaw's fields in the order load_laws reads them");
 
 SOILBIN_AVX2 inline LawLanes load_laws(const PairLaw* law, const std::size_t* index) {
   LawLanes out;
@@ -260,8 +263,10 @@ SOILBIN_AVX2 std::size_t pair_block(const PairKernel& c, std::ptrdiff_t k) {
   D4 bond_fn = zero, bond_mn = zero;
   if (bonded_bits) {
     const BondList& bl = *c.bonds;
-    // Bonded pairs are in bond order, so four bonded lanes in a row are four bonds in a row.
-    const bool consecutive = bonded_bits == 0xF && bond[3] - bond[0] == 3;
+    // After a list build the bonds are in pair order, so four bonded lanes are often four
+    // bonds in a row (each index checked: bonds added later may sit elsewhere).
+    const bool consecutive = bonded_bits == 0xF && bond[1] == bond[0] + 1 && bond[2] == bond[0] + 2 &&
+                             bond[3] == bond[0] + 3;
     D4 normal_before, twist_before;
     V3 shear_before, bend_before;
     if (consecutive) {
@@ -318,7 +323,7 @@ SOILBIN_AVX2 std::size_t pair_block(const PairKernel& c, std::ptrdiff_t k) {
   store_results(c, k, touching_bits | bonded_bits, f, arm_i * n_cross_f + moment, arm_j * n_cross_f - moment);
 
   std::size_t broke = 0;
-  if (bonded_bits == 0xF && intact_bits == 0xF && bond[3] - bond[0] == 3) {
+  if (intact_bits == 0xF && bond[1] == bond[0] + 1 && bond[2] == bond[0] + 2 && bond[3] == bond[0] + 3) {
     BondList& bl = *c.bonds;
     const std::size_t q = static_cast<std::size_t>(bond[0]);
     _mm256_storeu_pd(&bl.normal_force[q], bond_fn);

@@ -63,7 +63,8 @@ bool same_bond_state(const BondList& a, const BondList& b) {
 }
 
 // Runs the scalar and the vector kernel side by side, comparing every step.
-void expect_same_bytes(SmallBed bed, bool expect_classes) {
+// expect_classes: 0 for one law per pair, otherwise the number of law classes.
+void expect_same_bytes(SmallBed bed, std::uint32_t expect_classes) {
   // Weaker bonds than the paper's, so that the driven particles break many.
   bed.model.bond.normal_strength *= 0.05;
   bed.model.bond.shear_strength *= 0.05;
@@ -84,7 +85,7 @@ void expect_same_bytes(SmallBed bed, bool expect_classes) {
   }
   EXPECT_TRUE(same_bytes(scalar.data.particles.position, vector.data.particles.position));
   EXPECT_TRUE(same_bytes(scalar.data.particles.spin, vector.data.particles.spin));
-  EXPECT_EQ(scalar.data.pairs.law_classes > 0, expect_classes);
+  EXPECT_EQ(scalar.data.pairs.law_classes, expect_classes);
   std::printf("%zu particles, %zu pairs; over the run: %zu bonds broke, %zu sliding contacts, %zu bonds apart\n",
               scalar.data.particles.size(), scalar.data.pairs.size(), scalar.data.bonds.broken_total - broken_before,
               seen.sliding, seen.stretched_bonds);
@@ -98,17 +99,20 @@ void expect_same_bytes(SmallBed bed, bool expect_classes) {
 TEST(PairKernel, VectorGivesTheScalarBytesWithPerPairLaws) {
   if (!pair_forces_avx2_available()) GTEST_SKIP() << "this CPU has no AVX2";
   SmallBed bed = quick_small_bed(1500);  // a spread of sizes: one law per pair
-  expect_same_bytes(std::move(bed), false);
+  expect_same_bytes(std::move(bed), 0);
 }
 
-TEST(PairKernel, VectorGivesTheScalarBytesWithLawClasses) {
+TEST(PairKernel, VectorGivesTheScalarBytesWithTwoLawClasses) {
   if (!pair_forces_avx2_available()) GTEST_SKIP() << "this CPU has no AVX2";
   BedSpec spec = small_bed_spec();
-  spec.diameter_spread = 0.0;  // one size: a table of law classes
+  spec.diameter_spread = 0.0;  // one size ...
   spec.expand_steps = 800;
   spec.max_settle_steps = 1500;
   SmallBed bed;
   bed.model = bed_model(spec);
   build_bed(spec, bed.model, bed.data);
-  expect_same_bytes(std::move(bed), true);
+  // ... and two frictions, alternating: a table of two law classes, lanes of mixed classes.
+  for (std::size_t k = 1; k < bed.data.particles.size(); k += 2) bed.data.particles.friction[k] = 0.3;
+  bed.data.lists_stale = true;
+  expect_same_bytes(std::move(bed), 2);
 }
