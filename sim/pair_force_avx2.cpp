@@ -235,7 +235,7 @@ SOILBIN_AVX2 std::size_t pair_block(const PairKernel& c, std::ptrdiff_t k) {
   const D4 arm_j = b.radius - splat(0.5) * overlap;
   std::size_t law_index[4];
   for (int l = 0; l < 4; ++l)
-    law_index[l] = c.classes ? std::size_t{a.law_class[l]} * c.classes + b.law_class[l] : static_cast<std::size_t>(k + l);
+    law_index[l] = c.law_index(a.law_class[l], b.law_class[l], k + l);
   const LawLanes law = load_laws(c.law, law_index);
   const V3 v_rel = (b.velocity - cross(b.spin, arm_j * n)) - (a.velocity + cross(a.spin, arm_i * n));
   const D4 dt = splat(c.dt);

@@ -31,8 +31,9 @@ struct PairKernel {
         law(d.pairs.law.data()), classes(d.pairs.law_classes), bonds(&d.bonds), dt(model.dt),
         size(static_cast<std::ptrdiff_t>(d.pairs.size())) {}
 
-  std::size_t law_index(const Kinematics& a, const Kinematics& b, std::ptrdiff_t k) const {
-    return classes ? a.law_class * classes + b.law_class : static_cast<std::size_t>(k);
+  // Pair k's entry in the law table, from its particles' classes.
+  std::size_t law_index(std::uint32_t class_i, std::uint32_t class_j, std::ptrdiff_t k) const {
+    return classes ? std::size_t{class_i} * classes + class_j : static_cast<std::size_t>(k);
   }
 };
 
@@ -71,7 +72,7 @@ inline std::size_t pair_force(const PairKernel& c, std::ptrdiff_t k) {
   // The contact point, and a bond's centre, sit mid-way through the overlap (or gap).
   const double arm_i = a.r - 0.5 * overlap;
   const double arm_j = b.r - 0.5 * overlap;
-  const PairLaw& law = c.law[c.law_index(a, b, k)];
+  const PairLaw& law = c.law[c.law_index(a.law_class, b.law_class, k)];
   const Vec3 v_rel = (b.velocity() - b.spin().cross(arm_j * n)) - (a.velocity() + a.spin().cross(arm_i * n));
   Vec3 f = Vec3::Zero(), moment = Vec3::Zero();
   if (touching) f = linear_contact_force(law.contact, n, overlap, v_rel, c.dt, c.shear[k], c.normal_force[k]);
