@@ -207,8 +207,13 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, Fold
   };
   auto last_save = std::chrono::steady_clock::now();
   auto last_checkpoint = last_save;
+  // Where the pass's time goes (this process's share, if resumed): the engine's stages and
+  // the files written on the way. Reported in summary.json.
+  StageTimes stage_times;
+  double output_seconds = 0.0;
   for (std::uint64_t s = resumed.step + 1; s <= total_steps; ++s) {
-    step(model, d);
+    step(model, d, &stage_times);
+    const double output_from = omp_get_wtime();
     if (s % static_cast<std::uint64_t>(scene.run.record_every) == 0 || s == total_steps) {
       const ToolState& ts = d.tools[0];
       const double tip = tool.model.origin_at(d.time).x();
@@ -254,6 +259,7 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, Fold
       save_checkpoint(checkpoint_path, d, run_key, encode({s, model.dt, next_vtk, static_cast<double>(snapshots_done), rows}));
       last_checkpoint = now;
     }
+    output_seconds += omp_get_wtime() - output_from;
   }
   progress.done();
   write_file_atomically(csv_path, csv_of(rows));
@@ -332,6 +338,17 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, Fold
   j["bed_cached"] = bed.cached;
   j["threads"] = omp_get_max_threads();
   j["wall_seconds"] = wall_seconds;
+  j["seconds_by_stage"] = {{"neighbors", stage_times.neighbors}, {"pack", stage_times.pack},
+                           {"pairs", stage_times.pairs},         {"walls", stage_times.walls},
+                           {"tools", stage_times.tools},         {"gather", stage_times.gather},
+                           {"integrate", stage_times.integrate}, {"output_on_the_way", output_seconds}};
+  j["seconds_in_list_builds"] = {{"reorder", stage_times.reorder},       {"candidates", stage_times.candidates},
+                                 {"incidence", stage_times.incidence},   {"laws", stage_times.laws},
+                                 {"wall_lists", stage_times.wall_lists}, {"builds", stage_times.rebuilds},
+                                 {"partial_builds", stage_times.partial_rebuilds},
+                                 {"rows_searched_share", stage_times.rows ? static_cast<double>(stage_times.rows_searched) /
+                                                                                static_cast<double>(stage_times.rows)
+                                                                          : 0.0}};
   write_file_atomically((fs::path(out) / "summary.json").string(), j.dump(2) + "\n");
   PassResult result;
   result.rows = std::move(rows);

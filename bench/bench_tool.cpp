@@ -2,9 +2,13 @@
 // bed (particles inside or touching it are removed, as if it had cut its way there), then
 // moved at its speed while every stage is timed. Build the bed first with `soilbin bed`.
 //
-//   bench_tool SCENE.toml [--steps N] [--threads T] [--skin DIAMETERS]
+//   bench_tool SCENE.toml [--steps N] [--threads T] [--skin DIAMETERS] [--warm N]
+//
+// --warm N steps the tool untimed first, so that the disturbed zone behind it has grown, as
+// it has late in a pass.
 #include <omp.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -32,6 +36,7 @@ int main(int argc, char** argv) {
   double refresh = -1.0;  // Model::partial_refresh (-1: the default)
   int vector = -1;    // the AVX2 pair kernel: 1 on, 0 off (scalar), -1 the default
   int reorder = -1;       // Model::reorder_every (-1: the default)
+  long warm = 20;         // untimed steps before the clock starts
   for (int a = 2; a + 1 < argc; a += 2) {
     const std::string key = argv[a];
     if (key == "--steps") steps = std::atol(argv[a + 1]);
@@ -41,6 +46,7 @@ int main(int argc, char** argv) {
     if (key == "--refresh") refresh = std::atof(argv[a + 1]);
     if (key == "--vector") vector = std::atoi(argv[a + 1]);
     if (key == "--reorder") reorder = std::atoi(argv[a + 1]);
+    if (key == "--warm") warm = std::atol(argv[a + 1]);
   }
   try {
     omp_set_num_threads(threads);
@@ -66,7 +72,7 @@ int main(int argc, char** argv) {
     choose_time_step(model, d, scene.run.dt_factor, scene.dt_requested);
     // Clock starts at 0 with the tool at its carved place.
     d.time = 0.0;
-    run_steps(model, d, 20);
+    run_steps(model, d, static_cast<std::uint64_t>(std::max(0L, warm)));
     StageTimes times;
     const std::uint64_t builds_before = d.list_builds;
     const double t0 = omp_get_wtime();
@@ -77,9 +83,9 @@ int main(int argc, char** argv) {
     }
     const double seconds = omp_get_wtime() - t0;
     const double all = times.total();
-    std::printf("%s in the paper bed: %zu particles (%zu carved out), %d thread(s), %ld steps, skin %.1f mm, "
+    std::printf("%s in the paper bed: %zu particles (%zu carved out), %d thread(s), %ld steps after %ld, skin %.1f mm, "
                 "%llu list builds while timed\n",
-                scene.tool.kind.c_str(), d.particles.size(), removed, threads, steps, 1000 * model.neighbor_skin,
+                scene.tool.kind.c_str(), d.particles.size(), removed, threads, steps, warm, 1000 * model.neighbor_skin,
                 static_cast<unsigned long long>(d.list_builds - builds_before));
     std::printf("%.2f M particle-steps/s; %.0f tool contacts per step; tool force x %.1f N\n",
                 d.particles.size() * steps / seconds / 1e6, static_cast<double>(tool_contacts) / steps,

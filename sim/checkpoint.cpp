@@ -151,6 +151,9 @@ Data load_checkpoint(const std::string& path, std::uint64_t model_key, std::stri
     if (d.pairs.i[k] >= n || d.pairs.j[k] >= n || d.pairs.bond[k] < -1 ||
         d.pairs.bond[k] >= static_cast<std::int64_t>(b.size()))
       r.fail("a contact names a particle or bond that does not exist");
+  for (std::size_t k = 1; k < d.pairs.size(); ++k)
+    if (d.pairs.i[k - 1] > d.pairs.i[k] || (d.pairs.i[k - 1] == d.pairs.i[k] && d.pairs.j[k - 1] >= d.pairs.j[k]))
+      r.fail("the contacts are not sorted by particle");
   for (std::size_t k = 0; k < d.wall_contacts.size(); ++k)
     if (d.wall_contacts.particle[k] >= n) r.fail("a wall contact names a particle that does not exist");
   for (std::size_t k = 0; k < b.size(); ++k)

@@ -96,14 +96,29 @@ struct BondList {
 };
 
 // Compressed rows: for particle p, entries[offset[p] .. offset[p+1]) name the
-// interactions it takes part in, in increasing interaction order. An entry is
-// (interaction << 1) | side, side 1 meaning the particle is the pair's j.
+// interactions it owns (wall and tool contacts), in increasing interaction order.
 struct Incidence {
   std::vector<Index> offset;
   std::vector<Index> entry;
-  void build(std::size_t particles, const std::vector<Index>& i, const std::vector<Index>& j);
   void build_one_sided(std::size_t particles, const std::vector<Index>& owner);
 };
+
+// Where a particle's pairs are in a pair list sorted by (i, j), in increasing pair order:
+// first those in which it is j (their i is smaller, so they all come before its own row),
+// listed in as_j[as_j_start[p] .. as_j_start[p+1]); then its own row, the pairs in which it
+// is i, which are contiguous: [row_start[p], row_start[p+1]). Built in parallel, the same
+// for any thread count.
+struct PairIncidence {
+  std::vector<Index> row_start;
+  std::vector<Index> as_j_start;
+  std::vector<Index> as_j;
+  std::vector<Index> scratch;  // per-thread counts, kept between builds
+  void build(std::size_t particles, const std::vector<Index>& i, const std::vector<Index>& j);
+};
+
+// row_start[a] = the first k with i[k] >= a, for a in 0..particles, of a list sorted by i whose
+// entries are all below `particles`; throws std::logic_error if it is not.
+void row_starts(const std::vector<Index>& i, std::size_t particles, std::vector<Index>& row_start);
 
 // Copy shear history from `old` into `fresh` for contacts present in both (sorted alike).
 void merge_wall_history(const WallContactList& old, WallContactList& fresh);

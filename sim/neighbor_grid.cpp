@@ -151,10 +151,18 @@ std::size_t build_pair_list(const Particles& p, double skin, const BondList& bon
   std::vector<unsigned char>& near = kept_near;
   if (partial) mark_rows_near_moved(g, partial->moved, near);
   const unsigned char* search_cell = partial ? near.data() : nullptr;
+  // The old list's rows: a kept row is copied whole, with its pairs' shear history and bonds
+  // (a partial build comes after no renumbering and no compaction of the bonds, so the old
+  // bond indices still hold); a searched row takes the history of the pairs it had.
+  static thread_local std::vector<Index> kept_old_start, kept_length;
+  std::vector<Index>& old_start = kept_old_start;
+  std::vector<Index>& length = kept_length;  // of each new row
+  row_starts(old.i, n, old_start);
+  length.resize(n);
 
-  // Per-thread parts, kept between builds so that a rebuild does not page in fresh memory.
+  // Per-thread searched rows, kept between builds so that a rebuild does not page in fresh memory.
   struct Part {
-    std::vector<Index> i, j, found;
+    std::vector<Index> j, found;
     std::vector<std::int32_t> bond;
   };
   static thread_local std::vector<Part> kept;  // the calling thread's
@@ -165,6 +173,7 @@ std::size_t build_pair_list(const Particles& p, double skin, const BondList& bon
   // `sorted`: 9 ranges to scan. `row` is the offset of each run's first cell from the home cell.
   long row[9];
   for (int k = 0; k < 9; ++k) row[k] = ((k / 3 - 1) * g.ny + (k % 3 - 1)) * g.nx - 1;
+  auto kept_row = [&](std::size_t a) { return search_cell && !search_cell[g.cell_of[a]]; };
 
 #pragma omp parallel num_threads(threads) reduction(+ : copied)
   {
@@ -173,7 +182,7 @@ std::size_t build_pair_list(const Particles& p, double skin, const BondList& bon
     // Contiguous ranges of i per thread, concatenated in thread order: sorted by (i, j).
     const std::size_t lo = n * t / nt, hi = n * (t + 1) / nt;
     Part& part = parts[static_cast<std::size_t>(t)];
-    part.i.clear(); part.j.clear(); part.bond.clear();
+    part.j.clear(); part.bond.clear();
     std::vector<Index>& found = part.found;
     // Where this range starts in the bonds (sorted by (i, j)).
     std::size_t b = static_cast<std::size_t>(
@@ -181,48 +190,43 @@ std::size_t build_pair_list(const Particles& p, double skin, const BondList& bon
     const Index* start = g.start.data();
     const Index* sorted = g.sorted.data();
     if (found.size() < 64) found.resize(64);
-    // The old list's rows, walked alongside (a partial build copies the unsearched ones).
-    std::size_t old_row = search_cell ? static_cast<std::size_t>(
-        std::lower_bound(old.i.begin(), old.i.end(), static_cast<Index>(lo)) - old.i.begin()) : 0;
+    std::size_t pairs_here = 0;
+    // First pass: search the rows to be searched, and count every row.
     for (std::size_t a = lo; a < hi; ++a) {
+      if (kept_row(a)) {
+        ++copied;
+        length[a] = old_start[a + 1] - old_start[a];
+        pairs_here += length[a];
+        continue;
+      }
       const long home = g.cell_of[a];
       Index* hit = found.data();
       std::size_t hits = 0;
-      if (search_cell && !search_cell[home]) {
-        ++copied;
-        while (old_row < old.size() && old.i[old_row] < a) ++old_row;
-        for (; old_row < old.size() && old.i[old_row] == a; ++old_row) {
-          if (hits == found.size()) {
-            found.resize(2 * found.size());
-            hit = found.data();
-          }
-          hit[hits++] = old.j[old_row];
-        }
-      } else {
-        const Vec3 xa = position[a];
-        const double ra = radius[a] + skin;
-        // Raw writes into `found` (grown when full, which a dense packing never needs) keep
-        // the loop free of calls, so the compiler holds the arrays in registers.
-        for (long offset_c : row) {
-          const long c = home + offset_c;
-          for (Index s = start[c], e = start[c + 3]; s < e; ++s) {
-            const Index q = sorted[s];
-            if (q <= a) continue;
-            const double reach = ra + radius[q];
-            if ((position[q] - xa).squaredNorm() < reach * reach) {
-              if (hits == found.size()) {
-                found.resize(2 * found.size());
-                hit = found.data();
-              }
-              hit[hits++] = q;
+      const Vec3 xa = position[a];
+      const double ra = radius[a] + skin;
+      // Raw writes into `found` (grown when full, which a dense packing never needs) keep
+      // the loop free of calls, so the compiler holds the arrays in registers.
+      for (long offset_c : row) {
+        const long c = home + offset_c;
+        for (Index s = start[c], e = start[c + 3]; s < e; ++s) {
+          const Index q = sorted[s];
+          if (q <= a) continue;
+          const double reach = ra + radius[q];
+          if ((position[q] - xa).squaredNorm() < reach * reach) {
+            if (hits == found.size()) {
+              found.resize(2 * found.size());
+              hit = found.data();
             }
+            hit[hits++] = q;
           }
         }
-        std::sort(hit, hit + hits);
       }
+      std::sort(hit, hit + hits);
       // Union with a's bonds: a bond stretched beyond the list's reach keeps its pair.
-      std::size_t f = 0;
       const Index ia = static_cast<Index>(a);
+      while (b < bonds.size() && bonds.i[b] < ia) ++b;
+      const std::size_t before = part.j.size();
+      std::size_t f = 0;
       for (;;) {
         while (b < bonds.size() && bonds.i[b] == ia && !bonds.intact[b]) ++b;
         const bool has_bond = b < bonds.size() && bonds.i[b] == ia;
@@ -237,30 +241,46 @@ std::size_t build_pair_list(const Particles& p, double skin, const BondList& bon
         } else {
           j = hit[f++];
         }
-        part.i.push_back(ia);
         part.j.push_back(j);
         part.bond.push_back(bond);
       }
+      length[a] = static_cast<Index>(part.j.size() - before);
+      pairs_here += length[a];
     }
-    offset[static_cast<std::size_t>(t) + 1] = part.i.size();
+    offset[static_cast<std::size_t>(t) + 1] = pairs_here;
 #pragma omp barrier
 #pragma omp single
     {
       for (int u = 0; u < nt; ++u) offset[static_cast<std::size_t>(u) + 1] += offset[static_cast<std::size_t>(u)];
       out.resize(offset[static_cast<std::size_t>(nt)]);
     }
-    // (The per-step slots, normal force and result, are written by the pair kernel.)
-    const std::size_t at = offset[static_cast<std::size_t>(t)], end = at + part.i.size();
-    std::copy(part.i.begin(), part.i.end(), out.i.begin() + at);
-    std::copy(part.j.begin(), part.j.end(), out.j.begin() + at);
-    std::copy(part.bond.begin(), part.bond.end(), out.bond.begin() + at);
-    // Shear history of the pairs the old list had (both sorted by (i, j)).
-    std::size_t o = at == end ? 0 : static_cast<std::size_t>(
-        std::lower_bound(old.i.begin(), old.i.end(), out.i[at]) - old.i.begin());
-    for (std::size_t k = at; k < end; ++k) {
-      const Index i = out.i[k], j = out.j[k];
-      while (o < old.size() && (old.i[o] < i || (old.i[o] == i && old.j[o] < j))) ++o;
-      out.shear[k] = o < old.size() && old.i[o] == i && old.j[o] == j ? old.shear[o] : Vec3::Zero();
+    // Second pass: write the rows in place. (The per-step slots, normal force and result,
+    // are written by the pair kernel.)
+    std::size_t at = offset[static_cast<std::size_t>(t)], taken = 0;
+    for (std::size_t a = lo; a < hi; ++a) {
+      const std::size_t len = length[a], os = old_start[a], oe = old_start[a + 1];
+      const Index ia = static_cast<Index>(a);
+      if (kept_row(a)) {
+        for (std::size_t k = 0; k < len; ++k) {
+          const std::int32_t bond = old.bond[os + k];
+          out.i[at + k] = ia;
+          out.j[at + k] = old.j[os + k];
+          out.bond[at + k] = bond >= 0 && bonds.intact[static_cast<std::size_t>(bond)] ? bond : -1;
+          out.shear[at + k] = old.shear[os + k];
+        }
+      } else {
+        std::size_t o = os;  // the old row, walked alongside for the shear history
+        for (std::size_t k = 0; k < len; ++k) {
+          const Index j = part.j[taken + k];
+          out.i[at + k] = ia;
+          out.j[at + k] = j;
+          out.bond[at + k] = part.bond[taken + k];
+          while (o < oe && old.j[o] < j) ++o;
+          out.shear[at + k] = o < oe && old.j[o] == j ? old.shear[o] : Vec3::Zero();
+        }
+        taken += len;
+      }
+      at += len;
     }
   }
   return n - copied;

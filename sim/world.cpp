@@ -109,7 +109,9 @@ void update_neighbors(const Model& model, Data& d, StageTimes* times) {
     d.radius_at_build = d.particles.radius;
   }
 
-  drop_broken_bonds(d);
+  // Broken bonds are compacted away only by a full build: a partial one copies the kept rows'
+  // bond indices as they are.
+  if (!partial) drop_broken_bonds(d);
   sort_bonds(d);
   const PartialListBuild references{d.moved, d.position_at_build, d.radius_at_build};
   const std::size_t searched = build_pair_list(d.particles, model.neighbor_skin, d.bonds, d.pairs, d.spare_pairs,

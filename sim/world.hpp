@@ -16,7 +16,8 @@ struct Data {
   PairList spare_pairs;  // the list before the last build: its storage is reused by the next
   WallContactList wall_contacts;
   BondList bonds;
-  Incidence pair_incidence, wall_incidence;
+  PairIncidence pair_incidence;
+  Incidence wall_incidence;
   std::vector<Kinematics> kinematics;  // packed copy of the particles for the pair kernels
   std::vector<std::uint32_t> law_class; // per particle, into PairList::law (compute_pair_laws)
 

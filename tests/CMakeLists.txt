@@ -8,6 +8,7 @@ add_executable(soilbin_tests
   test_energy.cpp
   test_determinism.cpp
   test_neighbors.cpp
+  test_incidence.cpp
   test_pair_kernel.cpp
   test_checkpoint.cpp
   test_timestep.cpp

@@ -47,6 +47,8 @@ nlohmann::json without_timing(nlohmann::json j) {
   j.erase("wall_seconds");
   j.erase("bed_cached");
   j.erase("threads");
+  j.erase("seconds_by_stage");        // this process's share of the run, by the clock
+  j.erase("seconds_in_list_builds");
   return j;
 }
 
