@@ -286,8 +286,8 @@ Scene load_scene(const std::string& path) {
   Table solver = top.table("solver");
   s.dt_requested = solver.number("dt", 0.0, 0.0, 1.0);
   s.bed.dt_factor = solver.number("dt_factor", 0.2, 1e-4, 1.0);
-  s.model.neighbor_skin = solver.number("skin", 0.1, 1e-3, 2.0) * s.bed.diameter;
-  s.model.reorder_every = static_cast<int>(solver.integer("reorder_every", 20, 0, 1000000));
+  s.model.neighbor_skin = solver.number("skin", 0.2, 1e-3, 2.0) * s.bed.diameter;
+  s.model.reorder_every_steps = static_cast<int>(solver.integer("reorder_every_steps", 500, 0, 1000000000));
   s.model.partial_rebuilds = solver.boolean("partial_rebuilds", true);
   s.threads = static_cast<int>(solver.integer("threads", 0, 0, 1024));
   solver.finish();

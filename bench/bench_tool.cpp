@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
   int partial = -1;   // partial list builds: 1 on, 0 off, -1 the default
   double refresh = -1.0;  // Model::partial_refresh (-1: the default)
   int vector = -1;    // the AVX2 pair kernel: 1 on, 0 off (scalar), -1 the default
-  int reorder = -1;       // Model::reorder_every (-1: the default)
+  int reorder = -1;       // Model::reorder_every_steps (-1: the default)
   long warm = 20;         // untimed steps before the clock starts
   for (int a = 2; a + 1 < argc; a += 2) {
     const std::string key = argv[a];
@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
     if (partial >= 0) model.partial_rebuilds = partial != 0;
     if (refresh >= 0) model.partial_refresh = refresh;
     if (vector >= 0) model.vector_kernels = vector != 0;
-    if (reorder >= 0) model.reorder_every = reorder;
+    if (reorder >= 0) model.reorder_every_steps = reorder;
     choose_time_step(model, d, scene.run.dt_factor, scene.dt_requested);
     // Clock starts at 0 with the tool at its carved place.
     d.time = 0.0;

@@ -17,7 +17,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 // Bump when the procedure changes, so that cached beds made the old way are not reused.
-constexpr int kBedAlgorithmVersion = 4;  // 4: partial list builds while settling
+constexpr int kBedAlgorithmVersion = 5;  // 4: partial list builds while settling; 5: reorder counted in steps
 
 double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
 
@@ -115,7 +115,8 @@ std::string bed_cache_text(const BedSpec& s, const Model& m) {
     << "damping=" << m.damping.local << "," << m.damping.viscous << "\n"
     << "bond=" << m.bond.kn << "," << m.bond.ks << "," << m.bond.normal_strength << ","
     << m.bond.shear_strength << "," << m.bond.radius_multiplier << "\n"
-    << "lists=" << m.neighbor_skin << "," << m.reorder_every << (m.partial_rebuilds ? "" : ",full") << "\n";
+    // (Not the skin, nor partial or full list builds: they leave the bed the same to the bit.)
+    << "reorder=" << m.reorder_every_steps << "\n";
   for (const Wall& w : m.walls)
     o << "wall=" << w.name << "," << w.normal.x() << "," << w.normal.y() << "," << w.normal.z() << ","
       << w.offset << "," << w.kn << "," << w.ks << "," << w.friction << "," << w.enabled << "\n";

@@ -39,7 +39,7 @@ class BinaryReader {
   T get() {
     need(sizeof(T));
     T v;
-    std::memcpy(&v, bytes_.data() + at_, sizeof(T));
+    std::memcpy(static_cast<void*>(&v), bytes_.data() + at_, sizeof(T));  // (Eigen vectors are plain doubles)
     at_ += sizeof(T);
     return v;
   }

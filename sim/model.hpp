@@ -52,7 +52,10 @@ struct Model {
   std::vector<ToolModel> tools;
   double dt = 0.0;                 // s; set by choose_time_step or by the user (checked)
   double neighbor_skin = 0.002;    // m, Verlet list margin
-  int reorder_every = 20;          // spatial reorder every this many list rebuilds (0: never)
+  // Spatial reorder (and a full list build) at every step that is a multiple of this (0: never).
+  // Counted in steps, not list builds, so that the skin and the partial builds, which change
+  // only how often the lists are built, leave the motion the same to the bit.
+  int reorder_every_steps = 500;
   bool partial_rebuilds = true;    // rebuild only the rows near particles that used up their skin
   double partial_refresh = 0.25;   // ... refreshing every particle past this fraction of the trigger (0..1)
   bool vector_kernels = true;      // the AVX2 pair kernel where the CPU has it (the same bytes as the scalar one)

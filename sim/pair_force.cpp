@@ -83,14 +83,15 @@ void compute_pair_forces(const Model& model, Data& d) {
   const PairKernel kernel(model, d);
   // Fixed chunks (a multiple of the vector width), so that the work does not depend on
   // the thread count; each chunk is computed four pairs at a time where AVX2 is there.
-  constexpr std::ptrdiff_t kChunk = 512;
   const std::ptrdiff_t m = kernel.size;
-  const std::ptrdiff_t chunks = (m + kChunk - 1) / kChunk;
+  const std::ptrdiff_t chunks = (m + kPairChunk - 1) / kPairChunk;
   const bool vector = model.vector_kernels && pair_forces_avx2_available();
   std::size_t broken_now = 0;
+  // (Static: handing chunks out dynamically was slower, 5.1-5.3 against 5.7 M particle-steps/s
+  // on 2 threads, though the threads do not finish equal shares together.)
 #pragma omp parallel for schedule(static) reduction(+ : broken_now) if (m > parallel_threshold())
   for (std::ptrdiff_t c = 0; c < chunks; ++c) {
-    const std::ptrdiff_t begin = c * kChunk, end = std::min(m, begin + kChunk);
+    const std::ptrdiff_t begin = c * kPairChunk, end = std::min(m, begin + kPairChunk);
     if (vector) {
       broken_now += pair_forces_avx2(kernel, begin, end);
       continue;

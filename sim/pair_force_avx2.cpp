@@ -1,6 +1,8 @@
 // The pair kernel four pairs at a time (AVX2, double precision). Every lane does exactly
 // the operations of pair_force (sim/pair_kernel.hpp) in the same order, without fused
 // multiply-adds, so the bytes are the same as the scalar kernel's (tests/test_pair_kernel.cpp).
+// The pairs that are apart and not bonded are settled first, one by one; the lanes take only
+// pairs with a force to compute.
 // Only this file's own functions are compiled for AVX2 (each marked SOILBIN_AVX2; gcc and
 // clang both take the attribute), so the library still runs on any x86-64 and the shared
 // inline code is compiled once, for the baseline.
@@ -100,10 +102,17 @@ SOILBIN_AVX2 inline D4 lane_mask(int bits) {
       _mm256_cmpgt_epi64(_mm256_and_si256(_mm256_set1_epi64x(bits), lane_bit), _mm256_setzero_si256()));
 }
 
-// Four consecutive result slots (nine floats each). The doubles round to nearest, as
-// static_cast<float> does. An inactive lane (apart, not bonded) is left to pair_apart, which
-// clears a slot only when it is not zero already (a -0 from an earlier step stays -0).
-SOILBIN_AVX2 inline void store_results(const PairKernel& c, std::ptrdiff_t k, int active_bits, const V3& force,
+// The four pairs of a block: their indices, in increasing order, and whether they are four
+// in a row (then their per-pair data is loaded and stored as whole vectors).
+struct Block {
+  std::ptrdiff_t pair[4];
+  bool in_a_row;
+};
+
+// Four result slots (nine floats each). The doubles round to nearest, as static_cast<float>
+// does. An inactive lane (apart, not bonded) is left to pair_apart, which clears a slot only
+// when it is not zero already (a -0 from an earlier step stays -0).
+SOILBIN_AVX2 inline void store_results(const PairKernel& c, const Block& k, int active_bits, const V3& force,
                           const V3& torque_i, const V3& torque_j) {
   static_assert(sizeof(PairResult) == 9 * sizeof(float), "PairResult is nine floats");
   __m128 r0 = _mm256_cvtpd_ps(force.x), r1 = _mm256_cvtpd_ps(force.y), r2 = _mm256_cvtpd_ps(force.z), r3 = _mm256_cvtpd_ps(torque_i.x);
@@ -112,16 +121,16 @@ SOILBIN_AVX2 inline void store_results(const PairKernel& c, std::ptrdiff_t k, in
   _mm_store_ps(last, _mm256_cvtpd_ps(torque_j.z));
   _MM_TRANSPOSE4_PS(r0, r1, r2, r3);  // now lane by lane: fx fy fz tix
   _MM_TRANSPOSE4_PS(s0, s1, s2, s3);  // tiy tiz tjx tjy
-  float* base = reinterpret_cast<float*>(c.result + k);
   const __m128 first[4] = {r0, r1, r2, r3}, second[4] = {s0, s1, s2, s3};
   for (int l = 0; l < 4; ++l) {
     if (!(active_bits >> l & 1)) {
-      pair_apart(c, k + l);
+      pair_apart(c, k.pair[l]);
       continue;
     }
-    _mm_storeu_ps(base + 9 * l, first[l]);
-    _mm_storeu_ps(base + 9 * l + 4, second[l]);
-    base[9 * l + 8] = last[l];
+    float* slot = reinterpret_cast<float*>(c.result + k.pair[l]);
+    _mm_storeu_ps(slot, first[l]);
+    _mm_storeu_ps(slot + 4, second[l]);
+    slot[8] = last[l];
   }
 }
 
@@ -209,22 +218,27 @@ SOILBIN_AVX2 inline V3 rotate_into_plane(const V3& stored, const V3& n) {
   return select(equal(along, splat(0.0)), stored, turned);
 }
 
-// Pairs k .. k+3. Returns how many bonds broke.
-SOILBIN_AVX2 std::size_t pair_block(const PairKernel& c, std::ptrdiff_t k) {
-  const std::int32_t* bond = c.bond + k;
+// The four pairs of block k. Returns how many bonds broke.
+SOILBIN_AVX2 std::size_t pair_block(const PairKernel& c, const Block& k) {
+  std::int32_t bond[4];
+  Index ends_i[4], ends_j[4];
   int bonded_bits = 0;
-  for (int l = 0; l < 4; ++l)
+  for (int l = 0; l < 4; ++l) {
+    bond[l] = c.bond[k.pair[l]];
+    ends_i[l] = c.i[k.pair[l]];
+    ends_j[l] = c.j[k.pair[l]];
     if (bond[l] >= 0 && c.bonds->intact[bond[l]]) bonded_bits |= 1 << l;
+  }
 
-  const KinematicsLanes a = load_kinematics(c.kin, c.i + k);
-  const KinematicsLanes b = load_kinematics(c.kin, c.j + k);
+  const KinematicsLanes a = load_kinematics(c.kin, ends_i);
+  const KinematicsLanes b = load_kinematics(c.kin, ends_j);
   const V3 delta = b.position - a.position;
   const D4 reach = a.radius + b.radius;
   const D4 dist2 = squared_norm(delta);
   const D4 touching = less(dist2, reach * reach);
   const int touching_bits = _mm256_movemask_pd(touching);
   if ((touching_bits | bonded_bits) == 0) {
-    for (int l = 0; l < 4; ++l) pair_apart(c, k + l);
+    for (int l = 0; l < 4; ++l) pair_apart(c, k.pair[l]);
     return 0;
   }
 
@@ -235,7 +249,7 @@ SOILBIN_AVX2 std::size_t pair_block(const PairKernel& c, std::ptrdiff_t k) {
   const D4 arm_j = b.radius - splat(0.5) * overlap;
   std::size_t law_index[4];
   for (int l = 0; l < 4; ++l)
-    law_index[l] = c.law_index(a.law_class[l], b.law_class[l], k + l);
+    law_index[l] = c.law_index(a.law_class[l], b.law_class[l], k.pair[l]);
   const LawLanes law = load_laws(c.law, law_index);
   const V3 v_rel = (b.velocity - cross(b.spin, arm_j * n)) - (a.velocity + cross(a.spin, arm_i * n));
   const D4 dt = splat(c.dt);
@@ -245,7 +259,10 @@ SOILBIN_AVX2 std::size_t pair_block(const PairKernel& c, std::ptrdiff_t k) {
   // Contact (linear_contact_force, sim/contact_model.hpp).
   const D4 vn = dot(v_rel, n);
   const V3 vt = v_rel - vn * n;
-  V3 fs = rotate_into_plane(load_consecutive(c.shear + k), n) +
+  const V3 shear_before = k.in_a_row ? load_consecutive(c.shear + k.pair[0])
+                                     : load(c.shear + k.pair[0], c.shear + k.pair[1], c.shear + k.pair[2],
+                                            c.shear + k.pair[3]);
+  V3 fs = rotate_into_plane(shear_before, n) +
           (law.ks * dt) * vt;
   const D4 fn = law.kn * overlap;
   const D4 fs_max = law.friction * fn;
@@ -316,8 +333,20 @@ SOILBIN_AVX2 std::size_t pair_block(const PairKernel& c, std::ptrdiff_t k) {
   }
 
   // Contact history: the spring where touching, forgotten otherwise.
-  store_consecutive(select(touching, fs, zero3), c.shear + k);
-  _mm256_storeu_pd(c.normal_force + k, select(touching, fn, zero));
+  const V3 shear_after = select(touching, fs, zero3);
+  const D4 normal_after = select(touching, fn, zero);
+  if (k.in_a_row) {
+    store_consecutive(shear_after, c.shear + k.pair[0]);
+    _mm256_storeu_pd(c.normal_force + k.pair[0], normal_after);
+  } else {
+    const Lanes shear_lanes(shear_after);
+    alignas(32) double normal_lanes[4];
+    _mm256_store_pd(normal_lanes, normal_after);
+    for (int l = 0; l < 4; ++l) {
+      c.shear[k.pair[l]] = shear_lanes[l];
+      c.normal_force[k.pair[l]] = normal_lanes[l];
+    }
+  }
 
   const V3 n_cross_f = cross(n, f);
   store_results(c, k, touching_bits | bonded_bits, f, arm_i * n_cross_f + moment, arm_j * n_cross_f - moment);
@@ -356,15 +385,35 @@ SOILBIN_AVX2 std::size_t pair_block(const PairKernel& c, std::ptrdiff_t k) {
 }  // namespace
 
 SOILBIN_AVX2 std::size_t pair_forces_avx2(const PairKernel& c, std::ptrdiff_t begin, std::ptrdiff_t end) {
-  std::size_t broke = 0;
-  std::ptrdiff_t k = begin;
-  for (; k + 4 <= end; k += 4) {
-    // The partners' lines are the latency that bounds this loop: ask for them early.
-    if (k + 4 + kPrefetchDistance <= c.size)
-      for (int l = 0; l < 4; ++l) __builtin_prefetch(&c.kin[c.j[k + kPrefetchDistance + l]]);
-    broke += pair_block(c, k);
+  // First the pairs that are apart and not bonded (a fifth to a third of a list, more with a
+  // wider skin) are settled one by one, by the same test as pair_force's; the others are
+  // gathered and computed four at a time, so that no lane is spent on a pair with no force.
+  std::ptrdiff_t active[kPairChunk];
+  std::ptrdiff_t count = 0;
+  for (std::ptrdiff_t k = begin; k < end; ++k) {
+    // The partner's line is the latency that bounds this loop: ask for it early.
+    if (k + kPrefetchDistance < c.size) __builtin_prefetch(&c.kin[c.j[k + kPrefetchDistance]]);
+    const std::int32_t bond = c.bond[k];
+    if (!(bond >= 0 && c.bonds->intact[bond])) {
+      const Kinematics& a = c.kin[c.i[k]];
+      const Kinematics& b = c.kin[c.j[k]];
+      const Vec3 delta(b.x - a.x, b.y - a.y, b.z - a.z);
+      const double reach = a.r + b.r;
+      if (!(delta.squaredNorm() < reach * reach)) {
+        pair_apart(c, k);
+        continue;
+      }
+    }
+    active[count++] = k;
   }
-  for (; k < end; ++k) broke += pair_force(c, k);
+  std::size_t broke = 0;
+  std::ptrdiff_t at = 0;
+  for (; at + 4 <= count; at += 4) {
+    const Block block{{active[at], active[at + 1], active[at + 2], active[at + 3]},
+                      active[at + 3] == active[at] + 3};
+    broke += pair_block(c, block);
+  }
+  for (; at < count; ++at) broke += pair_force(c, active[at]);
   return broke;
 }
 

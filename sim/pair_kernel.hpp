@@ -96,7 +96,11 @@ inline std::size_t pair_force(const PairKernel& c, std::ptrdiff_t k) {
   return broke;
 }
 
-// The same over pairs [begin, end), four at a time with AVX2 (pair_force_avx2.cpp); false
+// The pair list is computed in chunks of this many pairs: a fixed split (a multiple of the
+// vector width), so that the work does not depend on the thread count.
+constexpr std::ptrdiff_t kPairChunk = 512;
+
+// The same over pairs [begin, end) (at most kPairChunk of them), four at a time with AVX2 (pair_force_avx2.cpp); false
 // when this CPU or build has no AVX2 (the caller then runs pair_force).
 bool pair_forces_avx2_available();
 std::size_t pair_forces_avx2(const PairKernel& c, std::ptrdiff_t begin, std::ptrdiff_t end);

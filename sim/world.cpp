@@ -64,7 +64,9 @@ void pack_kinematics(Data& d) {
 
 void update_neighbors(const Model& model, Data& d, StageTimes* times) {
   const std::size_t n = d.particles.size();
-  if (!d.lists_stale && d.position_at_build.size() == n && skin_used(d) <= 0.5 * model.neighbor_skin) {
+  const bool reorder =
+      model.reorder_every_steps > 0 && d.step % static_cast<std::uint64_t>(model.reorder_every_steps) == 0;
+  if (!reorder && !d.lists_stale && d.position_at_build.size() == n && skin_used(d) <= 0.5 * model.neighbor_skin) {
     if (d.pairs.law.empty() && d.pairs.size() > 0) compute_pair_laws(model, d);  // e.g. after loading
     return;
   }
@@ -77,8 +79,6 @@ void update_neighbors(const Model& model, Data& d, StageTimes* times) {
     t = now;
   };
   if (times) ++times->rebuilds;
-  const bool reorder =
-      model.reorder_every > 0 && d.list_builds % static_cast<std::uint64_t>(model.reorder_every) == 0;
   // A partial build when a few particles have used up their skin (a tool pushing through a
   // bed at rest): it searches only about those and keeps the rest of the list. Particles
   // that have used a good part of their skin are refreshed with them, which postpones the

@@ -19,19 +19,21 @@ using Bed = SmallBed;
 Bed settled_bed() { return quick_small_bed(1500); }
 
 // A few particles near the top are driven through the bed like a tool's point: the rest
-// stays nearly at rest, which is the case partial builds are for.
+// stays nearly at rest, which is the case partial builds are for. Returns their ids (which
+// survive reordering).
 std::vector<Index> driven_particles(const Data& d) {
   std::vector<std::pair<double, Index>> by_height;
   for (std::size_t k = 0; k < d.particles.size(); ++k)
     by_height.emplace_back(-d.particles.position[k].z() - 0.1 * d.particles.position[k].x(), static_cast<Index>(k));
   std::sort(by_height.begin(), by_height.end());
-  return {by_height[0].second, by_height[1].second, by_height[2].second};
+  const std::vector<Index>& id = d.particles.id;
+  return {id[by_height[0].second], id[by_height[1].second], id[by_height[2].second]};
 }
 
 void drive(Data& d, const std::vector<Index>& ids) {
   for (std::size_t k = 0; k < d.particles.size(); ++k)
     for (Index id : ids)
-      if (d.particles.id[k] == d.particles.id[id]) d.particles.set_velocity(static_cast<Index>(k), Vec3(0.6, 0.0, -0.2));
+      if (d.particles.id[k] == id) d.particles.set_velocity(static_cast<Index>(k), Vec3(0.6, 0.0, -0.2));
 }
 
 bool listed(const PairList& pl, Index i, Index j) {
@@ -44,7 +46,7 @@ bool listed(const PairList& pl, Index i, Index j) {
 
 TEST(Neighbors, PartialBuildsKeepEveryPairWithinReach) {
   Bed b = settled_bed();
-  b.model.reorder_every = 0;
+  b.model.reorder_every_steps = 0;
   const std::vector<Index> ids = driven_particles(b.data);
   Data& d = b.data;
   const std::uint64_t partial_before = d.partial_list_builds;
@@ -74,27 +76,38 @@ TEST(Neighbors, PartialBuildsKeepEveryPairWithinReach) {
   EXPECT_GT(d.partial_list_builds - partial_before, 5u) << "the partial path was not exercised";
 }
 
-TEST(Neighbors, PartialBuildsGiveTheSameMotionAsFullBuilds) {
-  // Lists from partial and full builds differ only by pairs that are apart, whose results are
-  // zero: without reordering (whose timing follows the builds) the bytes must be the same.
+TEST(Neighbors, PartialBuildsAndTheSkinLeaveTheMotionTheSame) {
+  // Lists from partial and full builds, or with another skin, differ only by pairs that are
+  // apart, whose results are zero; the reorders come at the same steps whatever the builds.
+  // So the bytes must be the same.
   const std::ptrdiff_t threshold = parallel_threshold();
   parallel_threshold() = 0;  // the parallel paths too
-  Bed full = settled_bed(), partial = full;
-  full.model.reorder_every = partial.model.reorder_every = 0;
+  Bed full = settled_bed(), partial = full, wide = full;
+  full.model.reorder_every_steps = partial.model.reorder_every_steps = wide.model.reorder_every_steps = 100;
   full.model.partial_rebuilds = false;
-  partial.model.partial_rebuilds = true;
+  partial.model.partial_rebuilds = wide.model.partial_rebuilds = true;
+  wide.model.neighbor_skin *= 2.5;
+  wide.data.lists_stale = true;
   const std::vector<Index> ids = driven_particles(full.data);
+  const std::vector<Index> order_before = full.data.particles.id;
   const std::uint64_t partial_before = partial.data.partial_list_builds, full_before = full.data.partial_list_builds;
+  const std::uint64_t builds_before = partial.data.list_builds, wide_before = wide.data.list_builds;
   for (int s = 0; s < 600; ++s) {
-    drive(full.data, ids);
-    drive(partial.data, ids);
-    step(full.model, full.data);
-    step(partial.model, partial.data);
+    for (Bed* b : {&full, &partial, &wide}) {
+      drive(b->data, ids);
+      step(b->model, b->data);
+    }
   }
   parallel_threshold() = threshold;
   EXPECT_EQ(full.data.partial_list_builds, full_before);
   EXPECT_GT(partial.data.partial_list_builds - partial_before, 5u);
-  EXPECT_TRUE(same_bytes(full.data.particles.position, partial.data.particles.position));
-  EXPECT_TRUE(same_bytes(full.data.particles.spin, partial.data.particles.spin));
-  EXPECT_EQ(full.data.bonds.broken_total, partial.data.bonds.broken_total);
+  EXPECT_LT(wide.data.list_builds - wide_before, partial.data.list_builds - builds_before)
+      << "the wider skin should need fewer builds";
+  EXPECT_FALSE(same_bytes(order_before, full.data.particles.id)) << "no reorder moved a particle";
+  for (const Bed* b : {&partial, &wide}) {
+    EXPECT_TRUE(same_bytes(full.data.particles.id, b->data.particles.id)) << "reordered differently";
+    EXPECT_TRUE(same_bytes(full.data.particles.position, b->data.particles.position));
+    EXPECT_TRUE(same_bytes(full.data.particles.spin, b->data.particles.spin));
+    EXPECT_EQ(full.data.bonds.broken_total, b->data.bonds.broken_total);
+  }
 }
