@@ -81,8 +81,7 @@ void compute_pair_laws(const Model& model, Data& d) {
 
 void compute_pair_forces(const Model& model, Data& d) {
   const PairKernel kernel(model, d);
-  // Fixed chunks (a multiple of the vector width), so that the work does not depend on
-  // the thread count; each chunk is computed four pairs at a time where AVX2 is there.
+  // Fixed chunks (kPairChunk), each computed four pairs at a time where AVX2 is there.
   const std::ptrdiff_t m = kernel.size;
   const std::ptrdiff_t chunks = (m + kPairChunk - 1) / kPairChunk;
   const bool vector = model.vector_kernels && pair_forces_avx2_available();
