@@ -5,6 +5,7 @@
 
 #include "app/commands.hpp"
 #include "app/study.hpp"
+#include "app/sweep.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"soilbin: a DEM virtual soil bin for tillage tools"};
@@ -74,6 +75,20 @@ int main(int argc, char** argv) {
     c->add_flag("--overwrite", study.overwrite, "replace the results of an earlier study in the output folder");
   }
 
+  soilbin::SweepOptions sweep;
+  CLI::App* sweep_cmd =
+      app.add_subcommand("sweep", "vary scene keys over base scenes and bed seeds: sweep.csv with standard errors");
+  sweep_cmd->add_option("sweep", sweep.file, "sweep file (TOML)")->required()->check(CLI::ExistingFile);
+  sweep_cmd->add_option("--out", sweep.out, "output folder (default output/<folder>-<sweep>)");
+  sweep_cmd->add_option("--threads", sweep.threads, "OpenMP threads (results do not depend on it)")
+      ->check(CLI::Range(1, 1024));
+  sweep_cmd->add_option("--case", sweep.case_index, "run this case alone (0-based; --list shows them)")
+      ->check(CLI::NonNegativeNumber);
+  sweep_cmd->add_flag("--collect", sweep.collect, "run nothing: build the tables from the finished cases");
+  sweep_cmd->add_flag("--list", sweep.list, "print the cases, their folders and states; run nothing");
+  sweep_cmd->add_flag("--quiet", sweep.quiet, "no progress output");
+  sweep_cmd->add_flag("--overwrite", sweep.overwrite, "run finished (or stale) cases again");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (bed_cmd->parsed()) return soilbin::run_bed_command(bed);
@@ -82,6 +97,7 @@ int main(int argc, char** argv) {
     if (render_cmd->parsed()) return soilbin::run_render_command(render);
     if (cal_cmd->parsed()) return soilbin::run_calibrate_command(study);
     if (study_cmd->parsed()) return soilbin::run_study_command(study);
+    if (sweep_cmd->parsed()) return soilbin::run_sweep_command(sweep);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "soilbin: %s\n", e.what());
     return 1;

@@ -35,6 +35,7 @@ void claim_output_folder(const std::string& dir_name, FolderPolicy policy) {
     const bool ours = fs::exists(dir / kMarker);
     switch (policy) {
       case FolderPolicy::resume:
+      case FolderPolicy::prepared:
         break;
       case FolderPolicy::overwrite:
         if (!ours)

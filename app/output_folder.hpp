@@ -8,6 +8,7 @@ enum class FolderPolicy {
   refuse,     // the folder must be absent or empty (the default)
   overwrite,  // an earlier soilbin folder is emptied first (--overwrite)
   resume,     // the folder holds a killed run to continue (--resume)
+  prepared,   // the caller has just claimed the folder and put its own files there (a sweep's case.json)
 };
 
 // Makes `dir` ready for a run's output under `policy`, and marks it as soilbin's (a file

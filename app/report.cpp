@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <numeric>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "app/study.hpp"
@@ -47,6 +48,62 @@ Plot draft_plot(const Study& s, const std::vector<PassResult>& points, double fr
     plot.shade_label = "stable section";
   }
   return plot;
+}
+
+// Tables 3 and 4 as numbers, for programs: what report.md prints, unrounded. Each draft is one
+// pass (n_seeds 1, no standard error) until the study replicates over bed seeds.
+nlohmann::ordered_json study_json(const Study& s, const std::vector<CalibrationRow>& cal, double chosen,
+                                  const std::vector<PassResult>& points) {
+  nlohmann::ordered_json j;
+  j["study"] = s.file;
+  j["name"] = s.name;
+  j["parameter"] = s.parameter;
+  nlohmann::ordered_json t3;
+  t3["scene"] = s.calibration_scene;
+  t3["measured_N"] = s.measured;
+  t3["rows"] = nlohmann::ordered_json::array();
+  for (const CalibrationRow& r : cal) {
+    nlohmann::ordered_json row;
+    row["value"] = r.value;
+    row["refined"] = r.refined;
+    row["draft_N"] = r.draft;
+    row["signal_sd_N"] = r.draft_std;
+    row["n_seeds"] = 1;
+    row["draft_se_N"] = nullptr;
+    row["relative_error"] = r.relative_error;
+    row["paper_N"] = r.paper > 0 ? nlohmann::ordered_json(r.paper) : nlohmann::ordered_json(nullptr);
+    row["paper_relative_error"] =
+        r.paper > 0 ? nlohmann::ordered_json(relative_error(r.paper, s.measured)) : nlohmann::ordered_json(nullptr);
+    t3["rows"].push_back(row);
+  }
+  t3["chosen"] = chosen;
+  j["table3"] = t3;
+  nlohmann::ordered_json t4 = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < s.points.size() && k < points.size(); ++k) {
+    const StudyPoint& p = s.points[k];
+    nlohmann::ordered_json row;
+    row["point"] = p.name;
+    row["scene"] = p.scene;
+    row["draft_N"] = points[k].draft_mean;
+    row["signal_sd_N"] = points[k].draft_std;
+    row["n_seeds"] = 1;
+    row["draft_se_N"] = nullptr;
+    row["measured_N"] = p.measured;
+    row["relative_error"] = relative_error(points[k].draft_mean, p.measured);
+    row["paper_N"] = p.paper > 0 ? nlohmann::ordered_json(p.paper) : nlohmann::ordered_json(nullptr);
+    row["paper_relative_error"] =
+        p.paper > 0 ? nlohmann::ordered_json(relative_error(p.paper, p.measured)) : nlohmann::ordered_json(nullptr);
+    row["vertical_N"] = points[k].vertical_mean;
+    row["lateral_N"] = points[k].lateral_mean;
+    row["bonds_broken"] = points[k].bonds_broken;
+    row["disturbed_area_cm2"] = {{"front_speed", points[k].disturbed.front_speed},
+                                 {"front_displacement", points[k].disturbed.front_displacement},
+                                 {"side_speed", points[k].disturbed.side_speed},
+                                 {"side_displacement", points[k].disturbed.side_displacement}};
+    t4.push_back(row);
+  }
+  j["table4"] = t4;
+  return j;
 }
 
 }  // namespace
@@ -155,6 +212,7 @@ void write_study_report(const Study& s, const std::string& root, const std::vect
              "carry; the tool's contacts are drawn from the particle to the contact point.");
   figures_of("Displacement fields", "displacement", "Displacement of each particle since the start of the pass.");
   write_file_atomically((fs::path(root) / "report.md").string(), md.str());
+  write_file_atomically((fs::path(root) / "study.json").string(), study_json(s, cal, chosen, points).dump(2) + "\n");
 }
 
 }  // namespace soilbin

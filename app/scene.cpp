@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -10,6 +12,7 @@
 #include <sstream>
 #include <toml.hpp>
 
+#include "app/toml_overlay.hpp"
 #include "sim/bed_builder.hpp"
 
 namespace soilbin {
@@ -217,14 +220,54 @@ toml::value parse_file(const std::string& path, const char* what) {
 
 }  // namespace
 
-Scene load_scene(const std::string& path) {
-  const toml::value root = parse_file(path, "scene");
-  Scene s;
-  s.file = path;
+namespace {
+
+Scene scene_from(const toml::value& root, const std::string& path);
+
+}  // namespace
+
+std::string toml_number(double value) {
+  char b[40];
+  for (int digits = 6; digits <= 17; ++digits) {  // 6: %g's own form where it suffices
+    std::snprintf(b, sizeof b, "%.*g", digits, value);
+    if (std::strtod(b, nullptr) == value) break;
+  }
+  std::string out = b;
+  // A TOML float needs a '.' or an exponent; an integer literal would read back as an integer.
+  if (out.find_first_of(".eEn") == std::string::npos) out += ".0";
+  return out;
+}
+
+Scene load_scene(const std::string& path) { return load_scene(path, "", ""); }
+
+Scene load_scene(const std::string& path, const std::string& overlay, const std::string& overlay_name) {
+  toml::value root = parse_file(path, "scene");
+  std::string text;
   {
     std::ifstream in(path, std::ios::binary);
-    s.text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
+  if (!overlay.empty()) {
+    std::istringstream in(overlay);
+    toml::value over;
+    try {
+      over = toml::parse(in, overlay_name);
+    } catch (const toml::exception& e) {
+      throw SceneError(overlay_name + " is not valid TOML:\n" + e.what());
+    }
+    merge_over(root, over);
+    text += "\n# overlay: " + overlay_name + "\n" + overlay;
+  }
+  Scene s = scene_from(root, path);
+  s.text = std::move(text);
+  return s;
+}
+
+namespace {
+
+Scene scene_from(const toml::value& root, const std::string& path) {
+  Scene s;
+  s.file = path;
   Table top(&root, "");
   s.name = top.text("name", path);
 
@@ -409,6 +452,8 @@ Scene load_scene(const std::string& path) {
   s.model.walls = bin_walls(s.bed.bin);
   return s;
 }
+
+}  // namespace
 
 }  // namespace soilbin
 

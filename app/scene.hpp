@@ -71,6 +71,17 @@ struct Scene {
 
 Scene load_scene(const std::string& path);
 
+// The scene of `path` with `overlay` (a TOML document, e.g. "tool.friction = 0.3") merged
+// over it table by table: the overlay's values replace the file's, its tables extend the
+// file's. Every key is then checked as for the file alone; a mistake in the overlay names
+// `overlay_name` and its line. The overlay is appended to Scene::text, so a checkpoint of
+// one overlay is never resumed under another.
+Scene load_scene(const std::string& path, const std::string& overlay, const std::string& overlay_name);
+
+// The TOML literal of one value for an overlay: numbers in the shortest form that reads back
+// to the same double, strings quoted.
+std::string toml_number(double value);
+
 // A study (DESIGN.md section 1): calibrate a parameter of the soil on one tool against a
 // measured draft, then predict the draft of other tools with the chosen value.
 struct StudyPoint {

@@ -154,7 +154,7 @@ std::vector<CalibrationRow> calibrate(const Study& s, const StudyOptions& o) {
   plot.title = "Calibration: simulated draft against particle stiffness";
   plot.x_label = "particle stiffness Kn = Ks (N/m)";
   plot.y_label = "draft force (N)";
-  PlotSeries ours{"soilbin", {}, {}, true}, paper{"paper (PFC3D)", {}, {}, true};
+  PlotSeries ours{"soilbin", {}, {}, true, {}}, paper{"paper (PFC3D)", {}, {}, true, {}};
   for (const CalibrationRow& r : rows) {
     ours.x.push_back(r.value);
     ours.y.push_back(r.draft);

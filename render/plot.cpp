@@ -32,12 +32,19 @@ void draw_plot(const Plot& p, const std::string& png_path) {
   for (const PlotSeries& s : p.series)
     for (std::size_t k = 0; k < s.x.size(); ++k) {
       if (!std::isfinite(s.x[k]) || !std::isfinite(s.y[k])) continue;
+      const double e = k < s.y_error.size() && std::isfinite(s.y_error[k]) ? std::abs(s.y_error[k]) : 0.0;
       x0 = std::min(x0, s.x[k]); x1 = std::max(x1, s.x[k]);
-      y0 = std::min(y0, s.y[k]); y1 = std::max(y1, s.y[k]);
+      y0 = std::min(y0, s.y[k] - e); y1 = std::max(y1, s.y[k] + e);
     }
   for (const HorizontalLine& l : p.lines) { y0 = std::min(y0, l.y); y1 = std::max(y1, l.y); }
   if (x0 > x1) { x0 = 0; x1 = 1; y0 = 0; y1 = 1; }
   if (x1 - x0 < 1e-12) x1 = x0 + 1;
+  // Points (and their error bars) at the frame's edge would be cut in half: give them room.
+  if (std::any_of(p.series.begin(), p.series.end(), [](const PlotSeries& s) { return s.markers; })) {
+    const double pad = 0.04 * (x1 - x0);
+    x0 -= pad;
+    x1 += pad;
+  }
   if (y1 - y0 < 1e-12) { y1 += 0.5; y0 -= 0.5; }
   const double xs = nice_step(x1 - x0, 8), ys = nice_step(y1 - y0, 6);
   x0 = std::floor(x0 / xs) * xs; x1 = std::ceil(x1 / xs) * xs;
@@ -111,6 +118,16 @@ void draw_plot(const Plot& p, const std::string& png_path) {
         cairo_arc(c, X(ser.x[k]), Y(ser.y[k]), 4.5, 0, 2 * M_PI);
         cairo_fill(c);
       }
+    cairo_set_line_width(c, 2.0);  // two pixels on a whole-pixel centre: crisp, in the series' own colour
+    for (std::size_t k = 0; k < ser.x.size() && k < ser.y_error.size(); ++k) {
+      const double e = std::abs(ser.y_error[k]);
+      if (!std::isfinite(ser.x[k]) || !std::isfinite(ser.y[k]) || !std::isfinite(e) || e == 0.0) continue;
+      const double px = std::round(X(ser.x[k]));
+      cairo_move_to(c, px, Y(ser.y[k] - e)); cairo_line_to(c, px, Y(ser.y[k] + e));
+      cairo_move_to(c, px - 6, Y(ser.y[k] - e)); cairo_line_to(c, px + 6, Y(ser.y[k] - e));
+      cairo_move_to(c, px - 6, Y(ser.y[k] + e)); cairo_line_to(c, px + 6, Y(ser.y[k] + e));
+      cairo_stroke(c);
+    }
   }
   const double dashes[] = {8.0, 5.0};
   for (std::size_t l = 0; l < p.lines.size(); ++l) {

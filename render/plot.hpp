@@ -11,6 +11,7 @@ struct PlotSeries {
   std::string label;
   std::vector<double> x, y;
   bool markers = false;  // draw points as well as the line
+  std::vector<double> y_error;  // half-height of each point's error bar (empty: none)
 };
 
 struct HorizontalLine {

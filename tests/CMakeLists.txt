@@ -26,6 +26,8 @@ add_executable(soilbin_tests
   test_render.cpp
   test_golden.cpp
   test_run_state.cpp
+  test_sweep.cpp
+  test_study_json.cpp
 )
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO_TESTS REQUIRED IMPORTED_TARGET cairo)

@@ -62,3 +62,30 @@ TEST(Plot, UnwritablePathIsAnError) {
   Plot plot;
   EXPECT_THROW(draw_plot(plot, "/nonexistent/folder/plot.png"), std::runtime_error);
 }
+
+TEST(Plot, ErrorBarsSpanTheirHalfHeight) {
+  // One point in the middle of a 0..100 range, its error bar +-40: blue reaches far above and
+  // below the point, and without the bar it does not.
+  auto draw = [](bool bars) {
+    Plot plot;
+    // The line crosses the middle of the frame only at 50; the bar reaches 10..90 there.
+    PlotSeries s{"", {0.0, 1.0, 2.0}, {0.0, 50.0, 100.0}, true, {}};
+    if (bars) s.y_error = {0.0, 40.0, 0.0};
+    plot.series.push_back(s);
+    plot.lines.push_back({"", 0.0});
+    plot.lines.push_back({"", 100.0});
+    const std::string path = (std::filesystem::temp_directory_path() / "soilbin_plot_bars.png").string();
+    draw_plot(plot, path);
+    const Picture img = load_png(path);
+    std::remove(path.c_str());
+    return img;
+  };
+  const Picture with = draw(true), without = draw(false);
+  const int mid = (100 + with.width - 30) / 2, top = 60, bottom = with.height - 80;  // frame: plot.cpp
+  const int y_high = top + (bottom - top) * 15 / 100;  // value 85: inside the bar (50 + 40 = 90)
+  const int y_low = top + (bottom - top) * 85 / 100;   // value 15
+  EXPECT_TRUE(blue_in(with, mid - 3, mid + 3, y_high - 2, y_high + 2));
+  EXPECT_TRUE(blue_in(with, mid - 3, mid + 3, y_low - 2, y_low + 2));
+  EXPECT_FALSE(blue_in(without, mid - 3, mid + 3, y_high - 2, y_high + 2));
+  EXPECT_FALSE(blue_in(without, mid - 3, mid + 3, y_low - 2, y_low + 2));
+}
