@@ -5,6 +5,7 @@
 
 #include "app/commands.hpp"
 #include "app/study.hpp"
+#include "app/soiltest.hpp"
 #include "app/sweep.hpp"
 
 int main(int argc, char** argv) {
@@ -89,6 +90,29 @@ int main(int argc, char** argv) {
   sweep_cmd->add_flag("--quiet", sweep.quiet, "no progress output");
   sweep_cmd->add_flag("--overwrite", sweep.overwrite, "run finished (or stale) cases again");
 
+  soilbin::SoilTestOptions soil;
+  CLI::App* soil_cmd = app.add_subcommand("soiltest", "virtual soil tests on the scene's soil: direct shear or cone penetration");
+  soil_cmd->add_option("scene", soil.scene, "scene file (TOML)")->required()->check(CLI::ExistingFile);
+  soil_cmd->add_option("--test", soil.test, "shear (Mohr-Coulomb c and phi) or cone (cone index against depth)")
+      ->required()
+      ->check(CLI::IsMember({"shear", "cone"}));
+  soil_cmd->add_option("--out", soil.out, "output folder (default output/<folder>-<scene>-<test>)");
+  soil_cmd->add_option("--threads", soil.threads, "OpenMP threads (results do not depend on it)")->check(CLI::Range(1, 1024));
+  soil_cmd->add_option("--speed", soil.speed, "m/s: the upper box's (default 0.01) or the cone's (default 0.1)")
+      ->check(CLI::PositiveNumber);
+  soil_cmd->add_option("--stresses", soil.normal_stresses, "shear: normal stresses in kPa (default 5,10,15,20)")
+      ->delimiter(',')
+      ->check(CLI::PositiveNumber);
+  soil_cmd->add_option("--box", soil.box, "shear: the box's side; cone: the bin's side, m (defaults 20 diameters; 6 cone diameters)")
+      ->check(CLI::PositiveNumber);
+  soil_cmd->add_option("--depth", soil.depth, "cone: the deepest depth of the cone's base, m (default 0.45)")
+      ->check(CLI::PositiveNumber);
+  soil_cmd->add_option("--base-diameters", soil.base_diameters, "cone: base diameter in particle diameters (default 5)")
+      ->check(CLI::Range(1.0, 100.0));
+  soil_cmd->add_flag("--json", soil.json, "print the summary as JSON on stdout");
+  soil_cmd->add_flag("--quiet", soil.quiet, "no progress output");
+  soil_cmd->add_flag("--overwrite", soil.overwrite, "replace the results of an earlier test in the output folder");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (bed_cmd->parsed()) return soilbin::run_bed_command(bed);
@@ -98,6 +122,7 @@ int main(int argc, char** argv) {
     if (cal_cmd->parsed()) return soilbin::run_calibrate_command(study);
     if (study_cmd->parsed()) return soilbin::run_study_command(study);
     if (sweep_cmd->parsed()) return soilbin::run_sweep_command(sweep);
+    if (soil_cmd->parsed()) return soilbin::run_soiltest_command(soil);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "soilbin: %s\n", e.what());
     return 1;

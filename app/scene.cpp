@@ -256,7 +256,7 @@ Scene load_scene(const std::string& path, const std::string& overlay, const std:
       throw SceneError(overlay_name + " is not valid TOML:\n" + e.what());
     }
     merge_over(root, over);
-    text += "\n# overlay: " + overlay_name + "\n" + overlay;
+    text += "\n# overlay\n" + overlay;  // its content, not its name: the same case from two sweep files is one
   }
   Scene s = scene_from(root, path);
   s.text = std::move(text);

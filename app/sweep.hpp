@@ -14,6 +14,8 @@ struct SweepFactor {
   std::vector<std::string> keys;                 // dotted scene keys
   std::vector<std::vector<std::string>> values;  // per value, one TOML literal per key
   std::vector<double> numbers;                   // the plotted value (the first key's), NaN if not a number
+  std::vector<std::int64_t> seeds;               // one-at-a-time: its own replicate seeds (empty: the sweep's)
+  std::vector<int> scenes;                       // one-at-a-time: the base scenes it applies to (empty: all)
 };
 
 struct SweepSpec {

@@ -1,4 +1,5 @@
 // A sweep's plan: the file read and checked, its settings and cases, each case's overlay.
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
@@ -93,6 +94,18 @@ std::string sweep_folder_name(const std::string& label) {
 
 namespace {
 
+std::vector<std::int64_t> seeds_of(const toml::value& v) {
+  if (!v.is_array() || v.as_array().empty()) fail_at(v, "'seeds' must be an array of integers", "e.g. seeds = [1, 2, 3]");
+  std::vector<std::int64_t> out;
+  std::set<std::int64_t> seen;
+  for (const toml::value& e : v.as_array()) {
+    if (!e.is_integer() || e.as_integer() < 0) fail_at(e, "'seeds' must hold non-negative integers", "bed seeds");
+    if (!seen.insert(e.as_integer()).second) fail_at(e, "seed " + std::to_string(e.as_integer()) + " is listed twice", "");
+    out.push_back(e.as_integer());
+  }
+  return out;
+}
+
 // The base scene file with the sweep's [set] laid over it (to read its own values).
 toml::value base_document(const SweepSpec& spec, const std::string& scene) {
   toml::value doc = toml::parse(scene);
@@ -157,16 +170,7 @@ SweepSpec load_sweep(const std::string& path) {
       fail_at(top.at(scenes_key), "base scene '" + spec.scenes.back() + "' does not exist", "paths are relative to the sweep file");
   }
   if (spec.scenes.empty()) fail_at(top.at(scenes_key), "a sweep needs at least one base scene", "");
-  if (top.count("seeds")) {
-    const toml::value& v = top.at("seeds");
-    if (!v.is_array()) fail_at(v, "'seeds' must be an array of integers", "e.g. seeds = [1, 2, 3]");
-    std::set<std::int64_t> seen;
-    for (const toml::value& e : v.as_array()) {
-      if (!e.is_integer() || e.as_integer() < 0) fail_at(e, "'seeds' must hold non-negative integers", "bed seeds");
-      if (!seen.insert(e.as_integer()).second) fail_at(e, "seed " + std::to_string(e.as_integer()) + " is listed twice", "");
-      spec.seeds.push_back(e.as_integer());
-    }
-  }
+  if (top.count("seeds")) spec.seeds = seeds_of(top.at("seeds"));
   if (top.count("mode")) {
     const std::string mode = toml::get<std::string>(top.at("mode"));
     if (mode != "grid" && mode != "one-at-a-time")
@@ -182,7 +186,7 @@ SweepSpec load_sweep(const std::string& path) {
     if (!vary.is_array()) fail_at(vary, "[[vary]] must be an array of tables", "[[vary]]\\nkey = \"tool.friction\"");
     for (const toml::value& f : vary.as_array()) {
       if (!f.is_table()) fail_at(f, "[[vary]] must be a table", "");
-      only_keys(f, {"key", "keys", "values", "label"}, "[[vary]]");
+      only_keys(f, {"key", "keys", "values", "label", "seeds", "scenes"}, "[[vary]]");
       SweepFactor factor;
       const auto& t = f.as_table();
       if (t.count("key") == t.count("keys")) fail_at(f, "[[vary]] needs 'key' or 'keys' (one of them)", "key = \"tool.friction\"");
@@ -194,6 +198,22 @@ SweepSpec load_sweep(const std::string& path) {
         if (find_dotted(root, "set." + k)) fail_at(f, "'" + k + "' is both in [set] and varied", "remove it from one");
       }
       factor.label = t.count("label") ? toml::get<std::string>(t.at("label")) : factor.keys[0];
+      if (t.count("seeds")) {
+        if (spec.seeds.empty()) fail_at(t.at("seeds"), "[[vary]] seeds need the sweep's own 'seeds'", "seeds = [1, 2, 3] at the top");
+        factor.seeds = seeds_of(t.at("seeds"));
+      }
+      if (t.count("scenes")) {
+        const std::vector<std::string> labels = sweep_scene_labels(spec.scenes);
+        for (const std::string& name : strings_of(f, "scenes")) {
+          const auto it = std::find(labels.begin(), labels.end(), name);
+          if (it == labels.end()) {
+            std::string known;
+            for (const std::string& l : labels) known += (known.empty() ? "" : ", ") + l;
+            fail_at(t.at("scenes"), "[[vary]] scenes: '" + name + "' is not one of the sweep's scenes", "known: " + known);
+          }
+          factor.scenes.push_back(static_cast<int>(it - labels.begin()));
+        }
+      }
       if (!t.count("values") || !t.at("values").is_array() || t.at("values").as_array().empty())
         fail_at(f, "[[vary]] needs values = [ ... ]", "e.g. values = [0.0, 0.3]");
       for (const toml::value& v : t.at("values").as_array()) {
@@ -213,6 +233,10 @@ SweepSpec load_sweep(const std::string& path) {
   }
   if (spec.set.find("seed") != std::string::npos && !spec.seeds.empty() && find_dotted(root, "set.bed.seed"))
     fail_at(top.at("set"), "bed.seed is in [set] and also given by 'seeds'", "use one of them");
+  if (spec.grid)
+    for (const SweepFactor& f : spec.factors)
+      if (!f.seeds.empty() || !f.scenes.empty())
+        throw SceneError("[error] sweep " + path + ": a grid takes no [[vary]] seeds or scenes (factor " + f.label + ")");
   for (const std::string& scene : spec.scenes) {
     const toml::value doc = base_document(spec, scene);
     std::vector<double> values;
@@ -268,8 +292,12 @@ std::vector<SweepCase> sweep_cases(const SweepSpec& spec, const std::vector<Swee
   for (std::size_t g = 0; g < settings.size(); ++g)
     for (std::size_t sc = 0; sc < spec.scenes.size(); ++sc) {
       // One factor at a time: a value the base scene already has is the base itself.
-      if (settings[g].factor >= 0 && base_has(bases[sc], settings[g].keys, settings[g].literals)) continue;
-      for (std::int64_t seed : seeds) {
+      const SweepFactor* factor = settings[g].factor >= 0 ? &spec.factors[settings[g].factor] : nullptr;
+      if (factor && base_has(bases[sc], settings[g].keys, settings[g].literals)) continue;
+      if (factor && !factor->scenes.empty() &&
+          std::find(factor->scenes.begin(), factor->scenes.end(), static_cast<int>(sc)) == factor->scenes.end())
+        continue;
+      for (std::int64_t seed : factor && !factor->seeds.empty() ? factor->seeds : seeds) {
         SweepCase c;
         c.index = static_cast<int>(out.size());
         c.scene = static_cast<int>(sc);

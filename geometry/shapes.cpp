@@ -1,7 +1,9 @@
 #include "geometry/shapes.hpp"
 
+#include <cmath>
 #include <map>
 #include <tuple>
+#include <vector>
 
 namespace soilbin {
 
@@ -54,6 +56,59 @@ TriangleMesh tiled_plate(double size, double thickness, int cells) {
     side(vertex(0, s + 1, 1), vertex(0, s, 1), vertex(0, s + 1, 0), vertex(0, s, 0));                  // x = -size/2
   }
   return m;
+}
+
+}  // namespace soilbin
+
+namespace soilbin {
+
+TriangleMesh penetrometer_mesh(double base_radius, double half_angle_deg, double shaft_radius, double top,
+                               int segments) {
+  if (!(shaft_radius > 0.0 && shaft_radius <= base_radius) || segments < 3)
+    throw GeometryError("penetrometer: the shaft must be thinner than the cone's base, with 3 or more facets");
+  const double pi = 3.14159265358979323846;
+  const double base_z = base_radius / std::tan(half_angle_deg * pi / 180.0);
+  if (!(top > base_z)) throw GeometryError("penetrometer: the shaft's top must lie above the cone's base");
+  TriangleMesh m;
+  const Index apex = 0;
+  m.vertices.emplace_back(0.0, 0.0, 0.0);
+  // Rings: the cone's base, the shaft's foot (on the base plane), the shaft's top.
+  const bool shoulder = shaft_radius < base_radius;
+  auto ring = [&](double r, double z) {
+    const Index first = static_cast<Index>(m.vertices.size());
+    for (int k = 0; k < segments; ++k) {
+      const double a = 2.0 * pi * k / segments;
+      m.vertices.emplace_back(r * std::cos(a), r * std::sin(a), z);
+    }
+    return first;
+  };
+  const Index base = ring(base_radius, base_z);
+  const Index foot = shoulder ? ring(shaft_radius, base_z) : base;
+  const Index head = ring(shaft_radius, top);
+  const Index lid = static_cast<Index>(m.vertices.size());
+  m.vertices.emplace_back(0.0, 0.0, top);
+  auto at = [&](Index first, int k) { return first + static_cast<Index>((k + segments) % segments); };
+  for (int k = 0; k < segments; ++k) {
+    m.faces.push_back({apex, at(base, k + 1), at(base, k)});  // cone, seen from outside (below)
+    if (shoulder) {  // the flat shoulder, facing up
+      m.faces.push_back({at(base, k), at(base, k + 1), at(foot, k + 1)});
+      m.faces.push_back({at(base, k), at(foot, k + 1), at(foot, k)});
+    }
+    m.faces.push_back({at(foot, k), at(foot, k + 1), at(head, k + 1)});  // shaft
+    m.faces.push_back({at(foot, k), at(head, k + 1), at(head, k)});
+    m.faces.push_back({lid, at(head, k), at(head, k + 1)});  // lid, facing up
+  }
+  return m;
+}
+
+TriangleMesh joined(const std::vector<TriangleMesh>& parts) {
+  TriangleMesh out;
+  for (const TriangleMesh& p : parts) {
+    const Index offset = static_cast<Index>(out.vertices.size());
+    out.vertices.insert(out.vertices.end(), p.vertices.begin(), p.vertices.end());
+    for (const auto& f : p.faces) out.faces.push_back({f[0] + offset, f[1] + offset, f[2] + offset});
+  }
+  return out;
 }
 
 }  // namespace soilbin

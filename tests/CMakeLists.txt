@@ -27,6 +27,7 @@ add_executable(soilbin_tests
   test_golden.cpp
   test_run_state.cpp
   test_sweep.cpp
+  test_soiltest.cpp
   test_study_json.cpp
 )
 find_package(PkgConfig REQUIRED)

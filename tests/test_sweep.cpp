@@ -94,13 +94,13 @@ TEST(Sweep, OneAtATimePlanLeavesOutTheBaseValueAndLaysTheOverlay) {
   const fs::path file = write(root / "s.toml",
                               "scenes = [\"tiny.toml\"]\nseeds = [3, 4]\n[set]\nrun.record_every = 5\n"
                               "[[vary]]\nkey = \"tool.friction\"\nvalues = [0.0, 0.5, 0.3]\n"
-                              "[[vary]]\nkeys = [\"particles.kn\", \"particles.ks\"]\nlabel = \"Kn\"\nvalues = [9e3]\n");
+                              "[[vary]]\nkeys = [\"particles.kn\", \"particles.ks\"]\nlabel = \"Kn\"\nvalues = [9e3]\nseeds = [4]\n");
   const SweepSpec spec = load_sweep(file.string());
   const auto settings = sweep_settings(spec);
   ASSERT_EQ(settings.size(), 5u);  // base, three frictions, one Kn
   const auto cases = sweep_cases(spec, settings, (root / "out").string());
-  // friction 0.5 is the scene's own: only base, 0.0, 0.3 and Kn, each over two seeds.
-  ASSERT_EQ(cases.size(), 8u);
+  // friction 0.5 is the scene's own: only base, 0.0 and 0.3 over two seeds, and Kn on its own seed.
+  ASSERT_EQ(cases.size(), 7u);
   for (const SweepCase& c : cases) EXPECT_NE(settings[c.setting].label, "tool.friction=0.5");
   EXPECT_DOUBLE_EQ(spec.base_values[0][0], 0.5);
   const SweepCase& kn = cases.back();
@@ -113,6 +113,22 @@ TEST(Sweep, OneAtATimePlanLeavesOutTheBaseValueAndLaysTheOverlay) {
   EXPECT_EQ(s.run.record_every, 5);
   EXPECT_EQ(s.tool.friction, 0.5);  // not this case's factor
   EXPECT_NE(s.text.find("particles"), std::string::npos) << "the overlay is part of the scene's text (checkpoints)";
+}
+
+TEST(Sweep, AFactorMayKeepToSomeScenes) {
+  const fs::path root = fs::temp_directory_path() / "soilbin_sweep_scenes";
+  fs::remove_all(root);
+  const fs::path scene = tiny_scene(root);
+  fs::copy_file(scene, root / "other.toml");
+  const fs::path file = write(root / "s.toml",
+                              "scenes = [\"tiny.toml\", \"other.toml\"]\n"
+                              "[[vary]]\nkey = \"tool.shape.w\"\nvalues = [0.04]\nscenes = [\"other\"]\n");
+  const SweepSpec spec = load_sweep(file.string());
+  const auto cases = sweep_cases(spec, sweep_settings(spec), "out");
+  ASSERT_EQ(cases.size(), 3u);  // both bases, and the factor on "other" alone
+  EXPECT_EQ(cases[2].scene, 1);
+  write(root / "bad.toml", "scenes = [\"tiny.toml\"]\n[[vary]]\nkey = \"tool.depth\"\nvalues = [0.04]\nscenes = [\"T9\"]\n");
+  EXPECT_THROW(load_sweep((root / "bad.toml").string()), SceneError);
 }
 
 TEST(Sweep, GridIsEveryCombination) {
