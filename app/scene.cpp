@@ -324,6 +324,14 @@ Scene scene_from(const toml::value& root, const std::string& path) {
   Table damping = top.table("damping");
   s.model.damping.local = damping.number("local", 0.7, 0.0, 1.0);
   s.model.damping.viscous = damping.number("viscous", 0.5, 0.0, 1.0);
+  {
+    const std::string mass = damping.text("shear_mass", "rotational");
+    if (mass != "rotational" && mass != "reduced")
+      Table::fail(*damping.raw("shear_mass"), "key 'damping.shear_mass' = \"" + mass + "\" is unknown",
+                  "\"rotational\" (the tangential mode's mass, ours) or \"reduced\" (m_c, PFC's)");
+    s.model.damping.shear_mass_with_rotation = mass == "rotational";
+  }
+  s.model.damping.shear_dashpot_while_sliding = damping.boolean("shear_while_sliding", false);
   damping.finish();
 
   Table solver = top.table("solver");

@@ -40,7 +40,7 @@ std::string out_dir(const SweepSpec& spec, const SweepOptions& o) {
 
 // What a case folder holds: nothing, a killed pass, or a finished one (for this very scene,
 // or for another: the sweep or its scenes changed since).
-enum class CaseState { absent, partial, finished, stale };
+enum class CaseState { absent, partial, finished, failed, stale };
 
 std::string scene_hash(const Scene& scene) { return hex64(fnv1a(scene.text)); }
 
@@ -56,6 +56,7 @@ CaseState case_state(const SweepCase& c, const std::string& hash) {
   }
   if (recorded != hash) return fs::exists(dir / "summary.json") || fs::exists(dir / "pass.sbck") ? CaseState::stale : CaseState::absent;
   if (fs::exists(dir / "summary.json")) return CaseState::finished;
+  if (fs::exists(dir / "failed.txt")) return CaseState::failed;
   if (fs::exists(dir / "pass.sbck")) return CaseState::partial;
   return CaseState::absent;
 }
@@ -65,6 +66,7 @@ const char* state_name(CaseState s) {
     case CaseState::absent: return "to run";
     case CaseState::partial: return "killed (will resume)";
     case CaseState::finished: return "finished";
+    case CaseState::failed: return "failed (failed.txt says why; --overwrite to run it again)";
     case CaseState::stale: return "stale (its scene changed; --overwrite to run it again)";
   }
   return "?";
@@ -282,7 +284,7 @@ int run_sweep_command(const SweepOptions& o) {
   for (const SweepCase& c : cases) {
     if (o.case_index >= 0 && c.index != o.case_index) continue;
     const CaseState state = case_state(c, scene_hash(scenes[c.index]));
-    if (o.collect || (state == CaseState::finished && !o.overwrite)) continue;
+    if (o.collect || ((state == CaseState::finished || state == CaseState::failed) && !o.overwrite)) continue;
     if (state == CaseState::stale && !o.overwrite)
       throw std::runtime_error("sweep case " + std::to_string(c.index) + " (" + describe(c) + "): " + c.dir +
                                " holds the results of another scene (the sweep or its base scene changed since); "
@@ -290,6 +292,7 @@ int run_sweep_command(const SweepOptions& o) {
     to_run.push_back(c.index);
   }
   const auto t0 = std::chrono::steady_clock::now();
+  int failures = 0;
   for (std::size_t n = 0; n < to_run.size(); ++n) {
     const SweepCase& c = cases[to_run[n]];
     const Scene& scene = scenes[c.index];
@@ -317,9 +320,17 @@ int run_sweep_command(const SweepOptions& o) {
       j["scene_hash"] = scene_hash(scene);
       write_file_atomically((fs::path(c.dir) / "case.json").string(), j.dump(2) + "\n");
     }
-    results[c.index] = {true, run_pass(scene, c.dir, o.quiet, resume ? FolderPolicy::resume : FolderPolicy::prepared)};
+    // A case that fails (an unstable setting, say) is recorded and the sweep goes on: the
+    // other cases do not depend on it.
+    try {
+      results[c.index] = {true, run_pass(scene, c.dir, o.quiet, resume ? FolderPolicy::resume : FolderPolicy::prepared)};
+    } catch (const std::exception& e) {
+      write_file_atomically((fs::path(c.dir) / "failed.txt").string(), std::string(e.what()) + "\n");
+      std::fprintf(stderr, "== sweep case %d failed: %s\n", c.index, e.what());
+      ++failures;
+    }
   }
-  if (o.case_index >= 0) return 0;
+  if (o.case_index >= 0) return failures > 0 ? 1 : 0;
   // The tables, from every finished case on disk.
   std::size_t missing = 0;
   for (const SweepCase& c : cases) {
@@ -336,7 +347,7 @@ int run_sweep_command(const SweepOptions& o) {
   if (missing > 0)
     std::printf("  %zu cases not finished (soilbin sweep %s --list); the tables hold the finished ones\n", missing,
                 o.file.c_str());
-  return 0;
+  return failures > 0 ? 1 : 0;
 }
 
 }  // namespace soilbin

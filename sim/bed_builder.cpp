@@ -113,6 +113,9 @@ std::string bed_cache_text(const BedSpec& s, const Model& m) {
     << "," << s.max_settle_steps << "," << s.check_every << "," << s.dt_factor << "\n"
     << "gravity=" << m.gravity.x() << "," << m.gravity.y() << "," << m.gravity.z() << "\n"
     << "damping=" << m.damping.local << "," << m.damping.viscous << "\n"
+    // (Written only when not ours, so that beds cached before these choices existed stay valid.)
+    << (m.damping.shear_mass_with_rotation ? "" : "shear_dashpot_mass=reduced\n")
+    << (m.damping.shear_dashpot_while_sliding ? "shear_dashpot_while_sliding=1\n" : "")
     << "bond=" << m.bond.kn << "," << m.bond.ks << "," << m.bond.normal_strength << ","
     << m.bond.shear_strength << "," << m.bond.radius_multiplier << "\n"
     // (Not the skin, nor partial or full list builds: they leave the bed the same to the bit.)

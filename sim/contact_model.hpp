@@ -13,15 +13,23 @@ struct LinearContact {
   double friction;        // Coulomb coefficient
   double normal_damping;  // 2 beta sqrt(m_c kn), m_c the reduced mass (a wall: the particle's mass)
   double shear_damping;   // 2 beta sqrt(m_t ks), m_t the tangential mode's mass, rotation included
+  double sliding_damping; // the shear dashpot while sliding: 0, or shear_damping (PFC's "full shear")
 };
 
 // m_t: 1/m_t = 1/mA + 1/mB + rA^2/IA + rB^2/IB (2/7 of m_c for equal solid spheres).
 inline LinearContact make_linear_contact(double kn, double ks, double friction, double inv_mass_sum,
-                                         double inv_shear_mass, double beta) {
-  LinearContact c{kn, ks, friction, 0.0, 0.0};
+                                         double inv_shear_mass, double beta, bool damp_while_sliding = false) {
+  LinearContact c{kn, ks, friction, 0.0, 0.0, 0.0};
   if (beta > 0.0 && inv_mass_sum > 0.0) c.normal_damping = 2.0 * beta * std::sqrt(kn / inv_mass_sum);
   if (beta > 0.0 && inv_shear_mass > 0.0) c.shear_damping = 2.0 * beta * std::sqrt(ks / inv_shear_mass);
+  if (damp_while_sliding) c.sliding_damping = c.shear_damping;
   return c;
+}
+
+// The inverse mass of the shear dashpot, as the model's damping chooses: the tangential
+// mode's (1/m_c + r_i^2/I_i + r_j^2/I_j) or the reduced mass's (1/m_c).
+inline double shear_dashpot_inverse_mass(bool with_rotation, double inv_mass_sum, double rotation_terms) {
+  return with_rotation ? inv_mass_sum + rotation_terms : inv_mass_sum;
 }
 
 // n points from i to the other body, overlap > 0, v_rel is the other body's velocity
@@ -37,8 +45,10 @@ inline Vec3 linear_contact_force(const LinearContact& c, const Vec3& n, double o
   const double fs2 = fs.squaredNorm();
   Vec3 shear_dashpot = Vec3::Zero();
   if (fs2 > fs_max * fs_max) {
-    // Sliding: the spring sits on the Coulomb limit and the shear dashpot is inactive.
+    // Sliding: the spring sits on the Coulomb limit; the shear dashpot acts only in PFC's
+    // "full shear" mode.
     fs *= fs_max / std::sqrt(fs2);
+    if (c.sliding_damping != 0.0) shear_dashpot = c.sliding_damping * vt;
   } else {
     shear_dashpot = c.shear_damping * vt;
   }

@@ -21,6 +21,12 @@ struct Material {
 struct Damping {
   double local = 0.7;        // non-viscous, per degree of freedom: Fd = -alpha |F| sign(v)
   double viscous = 0.5;      // critical damping ratio of the normal and shear dashpots
+  // The shear dashpot's mass: the tangential mode's, the spheres' rotation included (true,
+  // ours), or the reduced mass m_c (false, PFC's linear model).
+  bool shear_mass_with_rotation = true;
+  // Whether the shear dashpot still acts while the contact slides (PFC's default dashpot
+  // mode, "full shear") or not (ours: the spring sits on the Coulomb limit alone).
+  bool shear_dashpot_while_sliding = false;
 };
 
 // Parallel bond (Potyondy & Cundall 2004).

@@ -20,11 +20,12 @@ PairLaw pair_law(const Model& model, const Particles& p, Index i, Index j) {
   const double inv_sum = p.inv_mass[i] + p.inv_mass[j];
   // The tangential mode also turns both spheres: its effective mass includes their
   // rotational inertia, with the radii as lever arms.
-  const double inv_shear = inv_sum + p.radius[i] * p.radius[i] * p.inv_inertia[i] +
-                           p.radius[j] * p.radius[j] * p.inv_inertia[j];
+  const double inv_shear = shear_dashpot_inverse_mass(
+      model.damping.shear_mass_with_rotation, inv_sum,
+      p.radius[i] * p.radius[i] * p.inv_inertia[i] + p.radius[j] * p.radius[j] * p.inv_inertia[j]);
   return PairLaw{make_linear_contact(in_series(p.kn[i], p.kn[j]), in_series(p.ks[i], p.ks[j]),
                                      std::min(p.friction[i], p.friction[j]), inv_sum, inv_shear,
-                                     model.damping.viscous),
+                                     model.damping.viscous, model.damping.shear_dashpot_while_sliding),
                  make_bond_beam(model.bond, p.radius[i], p.radius[j])};
 }
 

@@ -175,21 +175,22 @@ static_assert(sizeof(Kinematics) >= offsetof(Kinematics, wy) + 4 * sizeof(float)
 
 // The four pairs' laws, field by field (one broadcast when the lanes share a law).
 struct LawLanes {
-  D4 kn, ks, friction, normal_damping, shear_damping;
+  D4 kn, ks, friction, normal_damping, shear_damping, sliding_damping;
   D4 kn_area, ks_area, ks_polar, kn_inertia, inv_area, r_over_i, normal_strength, shear_strength;
 };
 
 constexpr int kLawDoubles = static_cast<int>(sizeof(PairLaw) / sizeof(double));
-static_assert(sizeof(PairLaw) == 13 * sizeof(double), "PairLaw is 13 doubles, read by index");
-static_assert(offsetof(PairLaw, contact) == 0 && offsetof(PairLaw, beam) == 5 * sizeof(double) &&
+static_assert(sizeof(PairLaw) == 14 * sizeof(double), "PairLaw is 14 doubles, read by index");
+static_assert(offsetof(PairLaw, contact) == 0 && offsetof(PairLaw, beam) == 6 * sizeof(double) &&
                   offsetof(LinearContact, shear_damping) == 4 * sizeof(double) &&
+                  offsetof(LinearContact, sliding_damping) == 5 * sizeof(double) &&
                   offsetof(BondBeam, shear_strength) == 7 * sizeof(double),
               "PairLaw's fields in the order load_laws reads them");
 
 SOILBIN_AVX2 inline LawLanes load_laws(const PairLaw* law, const std::size_t* index) {
   LawLanes out;
-  D4* fields[13] = {&out.kn,       &out.ks,       &out.friction,   &out.normal_damping, &out.shear_damping,
-                    &out.kn_area,  &out.ks_area,  &out.ks_polar,   &out.kn_inertia,     &out.inv_area,
+  D4* fields[14] = {&out.kn,       &out.ks,       &out.friction,   &out.normal_damping, &out.shear_damping,
+                    &out.sliding_damping, &out.kn_area,  &out.ks_area,  &out.ks_polar,   &out.kn_inertia,     &out.inv_area,
                     &out.r_over_i, &out.normal_strength, &out.shear_strength};
   if (index[0] == index[1] && index[0] == index[2] && index[0] == index[3]) {
     const double* one = reinterpret_cast<const double*>(&law[index[0]]);
@@ -269,7 +270,9 @@ SOILBIN_AVX2 std::size_t pair_block(const PairKernel& c, const Block& k) {
   const D4 fs2 = squared_norm(fs);
   const D4 sliding = greater(fs2, fs_max * fs_max);
   fs = select(sliding, (fs_max / _mm256_sqrt_pd(fs2)) * fs, fs);
-  const V3 shear_dashpot = select(sliding, zero3, law.shear_damping * vt);
+  // While sliding: zero (as the scalar law's untouched zero, not 0 * vt), or PFC's full shear.
+  const V3 sliding_dashpot = select(equal(law.sliding_damping, zero), zero3, law.sliding_damping * vt);
+  const V3 shear_dashpot = select(sliding, sliding_dashpot, law.shear_damping * vt);
   V3 f = ((law.normal_damping * vn - fn) * n + fs) + shear_dashpot;
   f = select(touching, f, zero3);
 

@@ -74,7 +74,9 @@ void compute_tool_forces(const Model& model, Data& d) {
           const Vec3 v_rel = tool.velocity - (p.velocity[k] + p.spin[k].cross(arm * n_to_tool));
           const LinearContact law = make_linear_contact(
               in_series(p.kn[k], tool.kn), in_series(p.ks[k], tool.ks), std::min(p.friction[k], tool.friction),
-              p.inv_mass[k], p.inv_mass[k] + r * r * p.inv_inertia[k], model.damping.viscous);
+              p.inv_mass[k],
+              shear_dashpot_inverse_mass(model.damping.shear_mass_with_rotation, p.inv_mass[k], r * r * p.inv_inertia[k]),
+              model.damping.viscous, model.damping.shear_dashpot_while_sliding);
           Vec3 shear = previous_shear(old, static_cast<Index>(k), c.key());
           double fn = 0.0;
           const Vec3 f = linear_contact_force(law, n_to_tool, overlap, v_rel, model.dt, shear, fn);

@@ -43,9 +43,10 @@ void compute_wall_forces(const Model& model, Data& d) {
     const double arm = p.radius[i] - 0.5 * overlap;
     const Vec3 v_rel = -(p.velocity[i] + p.spin[i].cross(arm * n));
     const double r = p.radius[i];
-    const LinearContact law = make_linear_contact(in_series(p.kn[i], wall.kn), in_series(p.ks[i], wall.ks),
-                                                  std::min(p.friction[i], wall.friction), p.inv_mass[i],
-                                                  p.inv_mass[i] + r * r * p.inv_inertia[i], model.damping.viscous);
+    const LinearContact law = make_linear_contact(
+        in_series(p.kn[i], wall.kn), in_series(p.ks[i], wall.ks), std::min(p.friction[i], wall.friction),
+        p.inv_mass[i], shear_dashpot_inverse_mass(model.damping.shear_mass_with_rotation, p.inv_mass[i], r * r * p.inv_inertia[i]),
+        model.damping.viscous, model.damping.shear_dashpot_while_sliding);
     const Vec3 f = linear_contact_force(law, n, overlap, v_rel, model.dt, wc.shear[k], wc.normal_force[k]);
     out.force_on_i = f.cast<float>();
     out.torque_on_i = (arm * n.cross(f)).cast<float>();

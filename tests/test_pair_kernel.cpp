@@ -116,3 +116,12 @@ TEST(PairKernel, VectorGivesTheScalarBytesWithTwoLawClasses) {
   bed.data.lists_stale = true;
   expect_same_bytes(std::move(bed), 2);
 }
+
+TEST(PairKernel, VectorGivesTheScalarBytesWithPfcShearDashpots) {
+  // PFC's conventions: the shear dashpot on the reduced mass and still acting while sliding.
+  if (!pair_forces_avx2_available()) GTEST_SKIP() << "this CPU has no AVX2";
+  SmallBed bed = quick_small_bed(1500);
+  bed.model.damping.shear_mass_with_rotation = false;
+  bed.model.damping.shear_dashpot_while_sliding = true;
+  expect_same_bytes(std::move(bed), 0);
+}

@@ -239,3 +239,21 @@ TEST(Sweep, TablesMatchTheCasesAndSplitRunsCollectTheSame) {
   std::ofstream(root / "tiny.toml", std::ios::app) << "[damping]\nlocal = 0.6\n";
   EXPECT_NE(run("sweep " + file.string() + " --quiet --out " + whole.string()), 0);
 }
+
+TEST(Sweep, AFailingCaseIsRecordedAndTheOthersRun) {
+  const fs::path root = fs::temp_directory_path() / "soilbin_sweep_fail";
+  fs::remove_all(root);
+  tiny_scene(root);
+  // A time step above the stability limit is refused by the pass: that case fails.
+  const fs::path file = write(root / "sweep.toml",
+                              "scenes = [\"tiny.toml\"]\n[[vary]]\nkey = \"run.dt_factor\"\nvalues = [0.95]\n");
+  const fs::path out = root / "out";
+  EXPECT_NE(run("sweep " + file.string() + " --quiet --out " + out.string()), 0);
+  const fs::path failed = out / "tiny" / "run.dt_factor=0.95" / "own-seed" / "failed.txt";
+  ASSERT_TRUE(fs::exists(failed));
+  EXPECT_NE(slurp(failed).find("stability"), std::string::npos) << slurp(failed);
+  EXPECT_TRUE(fs::exists(out / "tiny" / "base" / "own-seed" / "summary.json"));
+  const auto rows = read_csv(out / "sweep.csv");
+  EXPECT_EQ(rows.at("tiny/base").at("n_seeds"), "1");
+  EXPECT_EQ(rows.at("tiny/run.dt_factor=0.95").at("n_seeds"), "0");
+}
