@@ -8,6 +8,24 @@
 #include "app/soiltest.hpp"
 #include "app/sweep.hpp"
 
+namespace {
+
+// The options every command that builds or runs shares.
+void add_out_threads_quiet(CLI::App* c, std::string& out, const std::string& out_help, int& threads, bool& quiet) {
+  c->add_option("--out", out, out_help);
+  c->add_option("--threads", threads, "OpenMP threads (results do not depend on it)")->check(CLI::Range(1, 1024));
+  c->add_flag("--quiet", quiet, "no progress output");
+}
+
+// --case and --collect: a study or sweep split into cases (cluster array tasks, sessions).
+void add_case_options(CLI::App* c, int& case_index, bool& collect) {
+  c->add_option("--case", case_index, "run this case alone (0-based; for cluster array tasks)")
+      ->check(CLI::NonNegativeNumber);
+  c->add_flag("--collect", collect, "run nothing: read the finished cases and write the tables and figures");
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"soilbin: a DEM virtual soil bin for tillage tools"};
   app.require_subcommand(1);
@@ -67,12 +85,8 @@ int main(int argc, char** argv) {
   CLI::App* study_cmd = app.add_subcommand("study", "calibrate, then predict every point; report.md and figures");
   for (CLI::App* c : {cal_cmd, study_cmd}) {
     c->add_option("study", study.file, "study file (TOML)")->required()->check(CLI::ExistingFile);
-    c->add_option("--out", study.out, "output folder (default output/<folder>-<study>)");
-    c->add_option("--threads", study.threads, "OpenMP threads")->check(CLI::Range(1, 1024));
-    c->add_option("--case", study.case_index, "run this case alone (0-based; for cluster array tasks)")
-        ->check(CLI::NonNegativeNumber);
-    c->add_flag("--collect", study.collect, "read finished cases and write the tables and figures");
-    c->add_flag("--quiet", study.quiet, "no progress output");
+    add_out_threads_quiet(c, study.out, "output folder (default output/<folder>-<study>)", study.threads, study.quiet);
+    add_case_options(c, study.case_index, study.collect);
     c->add_flag("--overwrite", study.overwrite, "replace the results of an earlier study in the output folder");
   }
 
@@ -80,14 +94,9 @@ int main(int argc, char** argv) {
   CLI::App* sweep_cmd =
       app.add_subcommand("sweep", "vary scene keys over base scenes and bed seeds: sweep.csv with standard errors");
   sweep_cmd->add_option("sweep", sweep.file, "sweep file (TOML)")->required()->check(CLI::ExistingFile);
-  sweep_cmd->add_option("--out", sweep.out, "output folder (default output/<folder>-<sweep>)");
-  sweep_cmd->add_option("--threads", sweep.threads, "OpenMP threads (results do not depend on it)")
-      ->check(CLI::Range(1, 1024));
-  sweep_cmd->add_option("--case", sweep.case_index, "run this case alone (0-based; --list shows them)")
-      ->check(CLI::NonNegativeNumber);
-  sweep_cmd->add_flag("--collect", sweep.collect, "run nothing: build the tables from the finished cases");
+  add_out_threads_quiet(sweep_cmd, sweep.out, "output folder (default output/<folder>-<sweep>)", sweep.threads, sweep.quiet);
+  add_case_options(sweep_cmd, sweep.case_index, sweep.collect);
   sweep_cmd->add_flag("--list", sweep.list, "print the cases, their folders and states; run nothing");
-  sweep_cmd->add_flag("--quiet", sweep.quiet, "no progress output");
   sweep_cmd->add_flag("--overwrite", sweep.overwrite, "run finished (or stale) cases again");
 
   soilbin::SoilTestOptions soil;
@@ -96,8 +105,8 @@ int main(int argc, char** argv) {
   soil_cmd->add_option("--test", soil.test, "shear (Mohr-Coulomb c and phi) or cone (cone index against depth)")
       ->required()
       ->check(CLI::IsMember({"shear", "cone"}));
-  soil_cmd->add_option("--out", soil.out, "output folder (default output/<folder>-<scene>-<test>)");
-  soil_cmd->add_option("--threads", soil.threads, "OpenMP threads (results do not depend on it)")->check(CLI::Range(1, 1024));
+  add_out_threads_quiet(soil_cmd, soil.out, "output folder (default output/<folder>-<scene>-<test>)", soil.threads,
+                        soil.quiet);
   soil_cmd->add_option("--speed", soil.speed, "m/s: the upper box's (default 0.01) or the cone's (default 0.1)")
       ->check(CLI::PositiveNumber);
   soil_cmd->add_option("--stresses", soil.normal_stresses, "shear: normal stresses in kPa (default 5,10,15,20)")
@@ -110,7 +119,6 @@ int main(int argc, char** argv) {
   soil_cmd->add_option("--base-diameters", soil.base_diameters, "cone: base diameter in particle diameters (default 5)")
       ->check(CLI::Range(1.0, 100.0));
   soil_cmd->add_flag("--json", soil.json, "print the summary as JSON on stdout");
-  soil_cmd->add_flag("--quiet", soil.quiet, "no progress output");
   soil_cmd->add_flag("--overwrite", soil.overwrite, "replace the results of an earlier test in the output folder");
 
   CLI11_PARSE(app, argc, argv);

@@ -88,6 +88,17 @@ double servo_speed(const Data& d, int tool, const Vec3& axis, double target, dou
   return std::clamp(v, -max_speed, max_speed);
 }
 
+nlohmann::ordered_json soil_test_summary(const std::string& test, const Scene& scene, const BedReport& bed) {
+  nlohmann::ordered_json j;
+  j["test"] = test;
+  j["scene"] = scene.file;
+  j["particles"] = bed.particles;
+  j["porosity"] = bed.porosity;
+  j["bulk_density"] = bed.bulk_density;
+  j["bonds"] = bed.bonds;
+  return j;
+}
+
 int run_soiltest_command(const SoilTestOptions& o) {
   const Scene scene = load_scene(o.scene);
   const int threads = o.threads > 0 ? o.threads : scene.threads;

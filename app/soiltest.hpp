@@ -3,10 +3,12 @@
 // draft: a direct shear box (cohesion and friction angle) and a cone penetrometer (cone index
 // against depth). Each builds its own small bed with the scene's particles, bonds, damping,
 // packing procedure and porosity, cached like any bed.
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "app/scene.hpp"
+#include "sim/bed_builder.hpp"
 #include "sim/world.hpp"
 
 namespace soilbin {
@@ -48,6 +50,9 @@ void set_tool_velocity(ToolModel& tool, double time, const Vec3& velocity);
 // 0.16 on the paper's soil; alpha = 0.05 keeps well below.
 double servo_speed(const Data& data, int tool, const Vec3& axis, double target, double particle_kn, double dt,
                    double max_speed, double alpha = 0.05);
+
+// The start of a test's summary.json: the test, the scene, and the bed it ran on.
+nlohmann::ordered_json soil_test_summary(const std::string& test, const Scene& scene, const BedReport& bed);
 
 // The two tests, writing into `out` (claimed by the caller); each returns its summary JSON text.
 std::string run_shear_test(const Scene& scene, const SoilTestOptions& options, const std::string& out);

@@ -119,13 +119,7 @@ std::string run_cone_test(const Scene& scene, const SoilTestOptions& o, const st
   plot.series.push_back({"soilbin", depth_x, index_y, false, {}});
   draw_plot(plot, (fs::path(out) / "cone.png").string());
 
-  nlohmann::ordered_json j;
-  j["test"] = "cone";
-  j["scene"] = scene.file;
-  j["particles"] = bed.report.particles;
-  j["porosity"] = bed.report.porosity;
-  j["bulk_density"] = bed.report.bulk_density;
-  j["bonds"] = bed.report.bonds;
+  nlohmann::ordered_json j = soil_test_summary("cone", scene, bed.report);
   j["bin"] = {side, side, height};
   j["cone_base_diameter_m"] = 2 * radius;
   j["cone_angle_deg"] = 2 * kHalfAngle;

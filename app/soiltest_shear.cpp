@@ -213,13 +213,7 @@ std::string run_shear_test(const Scene& scene, const SoilTestOptions& o, const s
   envelope.series = {points, line, res};
   draw_plot(envelope, (fs::path(out) / "shear_envelope.png").string());
 
-  nlohmann::ordered_json j;
-  j["test"] = "shear";
-  j["scene"] = scene.file;
-  j["particles"] = bed.report.particles;
-  j["porosity"] = bed.report.porosity;
-  j["bulk_density"] = bed.report.bulk_density;
-  j["bonds"] = bed.report.bonds;
+  nlohmann::ordered_json j = soil_test_summary("shear", scene, bed.report);
   j["box_m"] = {L, L, H};
   j["speed_m_per_s"] = speed;
   j["dt"] = dt;

@@ -91,10 +91,10 @@ std::string num(double v, const char* format = "%.6g") {
   return b;
 }
 
-void write_tables(const SweepSpec& spec, const std::vector<SweepSetting>& settings, const std::vector<SweepCase>& cases,
-                  const std::vector<CaseResult>& results, const std::string& root) {
-  const std::vector<std::string> labels = sweep_scene_labels(spec.scenes);
-  // Groups: every (scene, setting) that has cases, in case order.
+// Every (scene, setting) that has cases, in case order, with its statistics over the
+// finished ones and, one at a time, its effect against the base paired by seed.
+std::vector<Group> group_cases(const SweepSpec& spec, const std::vector<SweepSetting>& settings,
+                               const std::vector<SweepCase>& cases, const std::vector<CaseResult>& results) {
   std::vector<Group> groups;
   std::map<std::pair<int, int>, std::size_t> where;
   for (const SweepCase& c : cases) {
@@ -130,6 +130,12 @@ void write_tables(const SweepSpec& spec, const std::vector<SweepSetting>& settin
       g.has_effect = g.effect.n > 0;
     }
 
+  return groups;
+}
+
+void write_cases_csv(const std::vector<SweepSetting>& settings, const std::vector<SweepCase>& cases,
+                     const std::vector<CaseResult>& results, const std::vector<std::string>& labels,
+                     const std::string& root) {
   // cases.csv: one row per case.
   std::ostringstream cc;
   cc << "case,scene,setting,seed,finished,draft_N,draft_signal_sd_N,vertical_N,lateral_N,bonds_broken,wall_s,folder\n";
@@ -147,6 +153,12 @@ void write_tables(const SweepSpec& spec, const std::vector<SweepSetting>& settin
   }
   write_file_atomically((fs::path(root) / "cases.csv").string(), cc.str());
 
+}
+
+void write_setting_tables(const SweepSpec& spec, const std::vector<SweepSetting>& settings,
+                          const std::vector<SweepCase>& cases, const std::vector<CaseResult>& results,
+                          const std::vector<Group>& groups, const std::vector<std::string>& labels,
+                          const std::string& root) {
   // sweep.csv: one row per setting and scene, over its seeds.
   std::ostringstream sc;
   sc << "scene,setting,n_seeds,draft_mean_N,draft_se_N,draft_sd_over_seeds_N,signal_sd_mean_N,vertical_mean_N,"
@@ -207,6 +219,11 @@ void write_tables(const SweepSpec& spec, const std::vector<SweepSetting>& settin
   doc["cases_finished"] = finished;
   write_file_atomically((fs::path(root) / "sweep.json").string(), doc.dump(2) + "\n");
 
+}
+
+void draw_sweep_plots(const SweepSpec& spec, const std::vector<SweepSetting>& settings,
+                      const std::vector<Group>& groups, const std::vector<std::string>& labels,
+                      const std::string& root) {
   // Plots: draft against each numeric factor (the base at its own value), error bars one se.
   auto plot_factor = [&](const std::string& title, const std::string& x_label, const std::string& file,
                          auto x_of) {
@@ -249,6 +266,15 @@ void write_tables(const SweepSpec& spec, const std::vector<SweepSetting>& settin
                   return spec.base_values[g.scene][f];  // the base, at its own value
                 });
   }
+}
+
+void write_tables(const SweepSpec& spec, const std::vector<SweepSetting>& settings, const std::vector<SweepCase>& cases,
+                  const std::vector<CaseResult>& results, const std::string& root) {
+  const std::vector<std::string> labels = sweep_scene_labels(spec.scenes);
+  const std::vector<Group> groups = group_cases(spec, settings, cases, results);
+  write_cases_csv(settings, cases, results, labels, root);
+  write_setting_tables(spec, settings, cases, results, groups, labels, root);
+  draw_sweep_plots(spec, settings, groups, labels, root);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "app/soiltest.hpp"
 #include "geometry/mesh_ops.hpp"
 #include "geometry/shapes.hpp"
+#include "tests/cli_helpers.hpp"
 
 namespace fs = std::filesystem;
 using namespace soilbin;
@@ -23,15 +24,8 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-int run(const std::string& args) {
-  const int status = std::system((std::string(SOILBIN_EXE) + " " + args + " > /dev/null 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+int run(const std::string& args) { return soilbin::testing::run_soilbin(args); }
+using soilbin::testing::slurp;
 
 // A soil scene of the paper's particles (no tool), bonded or not.
 fs::path soil_scene(const fs::path& root, const std::string& name, bool bonds) {

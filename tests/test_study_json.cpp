@@ -12,14 +12,13 @@
 #include <regex>
 #include <sstream>
 
+#include "tests/cli_helpers.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using soilbin::testing::slurp;
 
 // A finished pass as the study reads it back: summary.json and a force.csv of a few rows.
 void fake_pass(const fs::path& dir, double draft, double sd, double vertical) {

@@ -14,21 +14,15 @@
 
 #include "app/scene.hpp"
 #include "app/sweep.hpp"
+#include "tests/cli_helpers.hpp"
 
 namespace fs = std::filesystem;
 using namespace soilbin;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-int run(const std::string& args) {
-  const int status = std::system((std::string(SOILBIN_EXE) + " " + args + " > /dev/null 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
+int run(const std::string& args) { return soilbin::testing::run_soilbin(args); }
+using soilbin::testing::slurp;
 
 // A bed of a few hundred spheres and a short pass: seconds per case.
 fs::path tiny_scene(const fs::path& root) {
@@ -76,6 +70,14 @@ std::map<std::string, std::map<std::string, std::string>> read_csv(const fs::pat
   return rows;
 }
 
+// A folder with the tiny scene and a sweep file of this text beside it; the sweep's plan.
+SweepSpec plan(const std::string& folder, const std::string& sweep_text) {
+  const fs::path root = fs::temp_directory_path() / folder;
+  fs::remove_all(root);
+  tiny_scene(root);
+  return load_sweep(write(root / "sweep.toml", sweep_text).string());
+}
+
 }  // namespace
 
 TEST(Sweep, ReplicateStatisticsByHand) {
@@ -88,17 +90,14 @@ TEST(Sweep, ReplicateStatisticsByHand) {
 }
 
 TEST(Sweep, OneAtATimePlanLeavesOutTheBaseValueAndLaysTheOverlay) {
-  const fs::path root = fs::temp_directory_path() / "soilbin_sweep_plan";
-  fs::remove_all(root);
-  const fs::path scene = tiny_scene(root);
-  const fs::path file = write(root / "s.toml",
-                              "scenes = [\"tiny.toml\"]\nseeds = [3, 4]\n[set]\nrun.record_every = 5\n"
-                              "[[vary]]\nkey = \"tool.friction\"\nvalues = [0.0, 0.5, 0.3]\n"
-                              "[[vary]]\nkeys = [\"particles.kn\", \"particles.ks\"]\nlabel = \"Kn\"\nvalues = [9e3]\nseeds = [4]\n");
-  const SweepSpec spec = load_sweep(file.string());
+  const SweepSpec spec =
+      plan("soilbin_sweep_plan", "scenes = [\"tiny.toml\"]\nseeds = [3, 4]\n[set]\nrun.record_every = 5\n"
+                                 "[[vary]]\nkey = \"tool.friction\"\nvalues = [0.0, 0.5, 0.3]\n"
+                                 "[[vary]]\nkeys = [\"particles.kn\", \"particles.ks\"]\nlabel = \"Kn\"\n"
+                                 "values = [9e3]\nseeds = [4]\n");
   const auto settings = sweep_settings(spec);
   ASSERT_EQ(settings.size(), 5u);  // base, three frictions, one Kn
-  const auto cases = sweep_cases(spec, settings, (root / "out").string());
+  const auto cases = sweep_cases(spec, settings, "out");
   // friction 0.5 is the scene's own: only base, 0.0 and 0.3 over two seeds, and Kn on its own seed.
   ASSERT_EQ(cases.size(), 7u);
   for (const SweepCase& c : cases) EXPECT_NE(settings[c.setting].label, "tool.friction=0.5");
@@ -106,7 +105,7 @@ TEST(Sweep, OneAtATimePlanLeavesOutTheBaseValueAndLaysTheOverlay) {
   const SweepCase& kn = cases.back();
   EXPECT_EQ(settings[kn.setting].label, "Kn=9000.0");
   EXPECT_EQ(kn.seed, 4);
-  const Scene s = load_scene(scene.string(), kn.overlay, "case");
+  const Scene s = load_scene(spec.scenes[0], kn.overlay, "case");
   EXPECT_EQ(s.bed.material.kn, 9e3);
   EXPECT_EQ(s.bed.material.ks, 9e3);
   EXPECT_EQ(s.bed.seed, 4u);
@@ -132,14 +131,9 @@ TEST(Sweep, AFactorMayKeepToSomeScenes) {
 }
 
 TEST(Sweep, GridIsEveryCombination) {
-  const fs::path root = fs::temp_directory_path() / "soilbin_sweep_grid";
-  fs::remove_all(root);
-  tiny_scene(root);
-  const fs::path file = write(root / "g.toml",
-                              "scenes = [\"tiny.toml\"]\nmode = \"grid\"\n"
-                              "[[vary]]\nkey = \"tool.friction\"\nvalues = [0.0, 0.5]\n"
-                              "[[vary]]\nkey = \"tool.depth\"\nvalues = [0.04, 0.05, 0.06]\n");
-  const SweepSpec spec = load_sweep(file.string());
+  const SweepSpec spec = plan("soilbin_sweep_grid", "scenes = [\"tiny.toml\"]\nmode = \"grid\"\n"
+                                                    "[[vary]]\nkey = \"tool.friction\"\nvalues = [0.0, 0.5]\n"
+                                                    "[[vary]]\nkey = \"tool.depth\"\nvalues = [0.04, 0.05, 0.06]\n");
   const auto settings = sweep_settings(spec);
   ASSERT_EQ(settings.size(), 6u);
   EXPECT_EQ(settings[5].label, "tool.friction=0.5,tool.depth=0.06");
