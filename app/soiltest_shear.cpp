@@ -71,119 +71,143 @@ struct Curve {
   double peak_kpa = 0, peak_at = 0, residual_kpa = 0;
 };
 
+// What every normal stress of one test shares: the box, the bed, the step.
+struct ShearBench {
+  Scene test, bounds;   // the test bed's scene; the same with room for the upper half's travel
+  ObtainedBed bed;
+  Model model;          // the bed's, with its time step
+  double L = 0, split = 0, speed = 0, dt = 0, kn = 0;
+};
+
+// Consolidation: the platen servoed to the normal load until it holds it and the bed is at rest.
+void consolidate(const ShearBench& b, Model& model, Data& data, double sigma, int platen, Progress& progress) {
+  const double area0 = b.L * b.L, target = sigma * 1000.0 * area0;
+  const std::uint64_t settle_min = 2000, settle_max = 40000;
+  const std::string phase = "consolidate " + std::to_string(std::lround(sigma)) + " kPa";
+  std::uint64_t s = 0;
+  for (; s < settle_max; ++s) {
+    const double v = servo_speed(data, platen, Vec3::UnitZ(), target, b.kn, b.dt, 0.05);
+    set_tool_velocity(model.tools[platen], data.time, Vec3(0.0, 0.0, v));
+    step(model, data);
+    if (s % 100 == 0) check_run_state(b.test, data, s);
+    const double f = data.tools[platen].force.z();
+    if (s >= settle_min && s % 100 == 0 && std::abs(f - target) < 0.02 * target && solve_ratio(data) < 1e-3) break;
+    if (s % 200 == 0) {
+      char extra[96];
+      std::snprintf(extra, sizeof extra, "platen %.1f of %.1f kPa, ratio %.1e", f / area0 / 1000.0, sigma,
+                    solve_ratio(data));
+      progress.update(phase, s, settle_max, extra, true);
+    }
+  }
+  progress.update(phase, s, settle_max, "", true, true);
+}
+
+// Peak: the largest running mean over 1 mm of shear (the signal is noisy); residual: the mean
+// over the last fifth.
+void find_peak(Curve& c) {
+  const std::size_t n = c.tau_kpa.size();
+  if (n == 0) return;
+  const double spacing = n > 1 ? (c.displacement.back() - c.displacement.front()) / static_cast<double>(n - 1) : 1.0;
+  const std::size_t window = std::clamp<std::size_t>(static_cast<std::size_t>(std::lround(0.001 / spacing)), 1, n);
+  double best = -1e300;
+  for (std::size_t k = 0; k + window <= n; ++k) {
+    double sum = 0;
+    for (std::size_t m = k; m < k + window; ++m) sum += c.tau_kpa[m];
+    if (sum / window > best) {
+      best = sum / window;
+      c.peak_at = c.displacement[k + window / 2];
+    }
+  }
+  c.peak_kpa = best;
+  double tail = 0;
+  std::size_t tail_n = 0;
+  for (std::size_t k = n - n / 5; k < n; ++k, ++tail_n) tail += c.tau_kpa[k];
+  c.residual_kpa = tail_n ? tail / tail_n : 0.0;
+}
+
+// One normal stress: consolidate, then shear: the ring and the platen move together at the
+// test's speed, the platen keeping the normal stress on the shrinking area W (L - delta).
+Curve shear_at(const ShearBench& b, double sigma, Progress& progress, std::ostringstream& csv) {
+  Data data = b.bed.data;
+  data.time = 0.0;
+  data.step = 0;
+  Model model = b.model;
+  for (Wall& wall : model.walls) wall.enabled = false;  // the box's meshes take over from the bin's planes
+  for (ToolModel& t : shear_box(b.L, b.split, top_of_bed(data), 0.02, 0.002)) model.tools.push_back(t);
+  const int ring = 1, platen = 2;
+  const double L = b.L, area0 = L * L, speed = b.speed, dt = b.dt;
+  Curve c;
+  c.sigma_kpa = sigma;
+  consolidate(b, model, data, sigma, platen, progress);
+  const double platen_z0 = model.tools[platen].origin_at(data.time).z();
+  const double start = data.time;
+  // The shear plane carries the platen's stress and the weight of the soil above it.
+  double upper_mass = 0.0;
+  for (std::size_t k = 0; k < data.particles.size(); ++k)
+    if (data.particles.position[k].z() > b.split && data.particles.inv_mass[k] > 0)
+      upper_mass += 1.0 / data.particles.inv_mass[k];
+  c.plane_kpa = sigma + upper_mass * std::abs(model.gravity.z()) / area0 / 1000.0;
+  const auto steps = static_cast<std::uint64_t>(std::ceil(kShearTo * L / speed / dt));
+  const auto record_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::lround(2e-4 / speed / dt)));
+  const std::string phase = "shear at " + std::to_string(std::lround(sigma)) + " kPa";
+  set_tool_velocity(model.tools[ring], data.time, Vec3(speed, 0.0, 0.0));
+  for (std::uint64_t k = 1; k <= steps; ++k) {
+    const double area = L * (L - speed * (data.time - start));
+    const double v = servo_speed(data, platen, Vec3::UnitZ(), sigma * 1000.0 * area, b.kn, dt, 0.05);
+    set_tool_velocity(model.tools[platen], data.time, Vec3(speed, 0.0, v));
+    step(model, data);
+    if (k % 100 == 0) check_run_state(b.bounds, data, k);
+    if (k % record_every != 0) continue;
+    const double delta = speed * (data.time - start), now_area = L * (L - delta);
+    const double tau = -(data.tools[ring].force.x() + data.tools[platen].force.x()) / now_area / 1000.0;
+    const double normal = data.tools[platen].force.z() / now_area / 1000.0;
+    const double rise = model.tools[platen].origin_at(data.time).z() - platen_z0;
+    c.displacement.push_back(delta);
+    c.tau_kpa.push_back(tau);
+    c.sigma_measured_kpa.push_back(normal);
+    c.dilation.push_back(rise);
+    csv << sigma << ',' << delta << ',' << tau << ',' << normal << ',' << rise << '\n';
+    char extra[80];
+    std::snprintf(extra, sizeof extra, "shear %.1f mm, tau %.2f kPa", 1000 * delta, tau);
+    progress.update(phase, k, steps, extra, false, k == steps);
+  }
+  find_peak(c);
+  return c;
+}
+
 }  // namespace
 
 std::string run_shear_test(const Scene& scene, const SoilTestOptions& o, const std::string& out) {
   const auto t0 = std::chrono::steady_clock::now();
   const double d = scene.bed.diameter;
-  const double L = o.box > 0 ? o.box : 20.0 * d;
-  if (L < 15.0 * d - 1e-12)
-    throw std::invalid_argument("--box " + std::to_string(L) + " m: a shear box needs at least 15 particle diameters (" +
+  ShearBench b;
+  b.L = o.box > 0 ? o.box : 20.0 * d;
+  if (b.L < 15.0 * d - 1e-12)
+    throw std::invalid_argument("--box " + std::to_string(b.L) + " m: a shear box needs at least 15 particle diameters (" +
                                 std::to_string(15 * d) + " m)");
-  const double H = 0.5 * L, split = 0.5 * H;
-  const double speed = o.speed > 0 ? o.speed : 0.01;
-  std::vector<double> stresses = o.normal_stresses.empty() ? std::vector<double>{5, 10, 15, 20} : o.normal_stresses;
-  const Scene test = soil_test_scene(scene, L, L, H);
+  const double L = b.L, H = 0.5 * L;
+  b.split = 0.5 * H;
+  b.speed = o.speed > 0 ? o.speed : 0.01;
+  const double speed = b.speed;
+  const std::vector<double> stresses = o.normal_stresses.empty() ? std::vector<double>{5, 10, 15, 20} : o.normal_stresses;
+  b.test = soil_test_scene(scene, L, L, H);
   // The run-state check's bounds: the upper half travels with the ring beyond x = L.
-  Scene bounds = test;
-  bounds.bed.bin.length = L * (1.0 + kShearTo) + 0.02;
-  Model bed_model = test.model;
-  ObtainedBed bed = obtain_bed(test, bed_model, false, o.quiet);
-  choose_time_step(bed_model, bed.data, scene.run.dt_factor, scene.dt_requested);
-  const double dt = bed_model.dt, kn = scene.bed.material.kn;
+  b.bounds = b.test;
+  b.bounds.bed.bin.length = L * (1.0 + kShearTo) + 0.02;
+  b.model = b.test.model;
+  b.bed = obtain_bed(b.test, b.model, false, o.quiet);
+  choose_time_step(b.model, b.bed.data, scene.run.dt_factor, scene.dt_requested);
+  b.dt = b.model.dt;
+  b.kn = scene.bed.material.kn;
+  const ObtainedBed& bed = b.bed;
+  const double dt = b.dt;
 
   std::vector<Curve> curves;
   std::ostringstream csv;
   csv.precision(9);
   csv << "normal_stress_kPa,shear_displacement_m,shear_stress_kPa,normal_stress_measured_kPa,platen_rise_m\n";
   Progress progress(o.quiet);
-  for (double sigma : stresses) {
-    Data data = bed.data;
-    data.time = 0.0;
-    data.step = 0;
-    Model model = bed_model;
-    for (Wall& wall : model.walls) wall.enabled = false;  // the box's meshes take over from the bin's planes
-    const double top = top_of_bed(data);
-    for (ToolModel& t : shear_box(L, split, top, 0.02, 0.002)) model.tools.push_back(t);
-    const int ring = 1, platen = 2;
-    const double area0 = L * L;
-    // Consolidation: the platen servoed to the normal load, everything else at rest.
-    Curve c;
-    c.sigma_kpa = sigma;
-    const std::uint64_t settle_min = 2000, settle_max = 40000;
-    std::uint64_t s = 0;
-    for (; s < settle_max; ++s) {
-      const double target = sigma * 1000.0 * area0;
-      const double v = servo_speed(data, platen, Vec3::UnitZ(), target, kn, dt, 0.05);
-      set_tool_velocity(model.tools[platen], data.time, Vec3(0.0, 0.0, v));
-      step(model, data);
-      if (s % 100 == 0) check_run_state(test, data, s);
-      const double f = data.tools[platen].force.z();
-      if (s >= settle_min && s % 100 == 0 && std::abs(f - target) < 0.02 * target &&
-          solve_ratio(data) < 1e-3)
-        break;
-      if (s % 200 == 0) {
-        char extra[96];
-        std::snprintf(extra, sizeof extra, "platen %.1f of %.1f kPa, ratio %.1e", f / area0 / 1000.0, sigma,
-                      solve_ratio(data));
-        progress.update("consolidate " + std::to_string(std::lround(sigma)) + " kPa", s, settle_max, extra, true);
-      }
-    }
-    progress.update("consolidate " + std::to_string(std::lround(sigma)) + " kPa", s, settle_max, "", true, true);
-    // Shear: the ring and the platen move together at `speed`; the platen keeps the normal
-    // stress on the shrinking contact area W (L - delta).
-    const double platen_z0 = model.tools[platen].origin_at(data.time).z();
-    const double start = data.time;
-    // The shear plane carries the platen's stress and the weight of the soil above it.
-    double upper_mass = 0.0;
-    for (std::size_t k = 0; k < data.particles.size(); ++k)
-      if (data.particles.position[k].z() > split && data.particles.inv_mass[k] > 0) upper_mass += 1.0 / data.particles.inv_mass[k];
-    const double upper_weight = upper_mass * std::abs(model.gravity.z());
-    c.plane_kpa = sigma + upper_weight / area0 / 1000.0;
-    const auto steps = static_cast<std::uint64_t>(std::ceil(kShearTo * L / speed / dt));
-    const auto record_every = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::lround(2e-4 / speed / dt)));
-    set_tool_velocity(model.tools[ring], data.time, Vec3(speed, 0.0, 0.0));
-    for (std::uint64_t k = 1; k <= steps; ++k) {
-      const double delta = speed * (data.time - start);
-      const double area = L * (L - delta);
-      const double v = servo_speed(data, platen, Vec3::UnitZ(), sigma * 1000.0 * area, kn, dt, 0.05);
-      set_tool_velocity(model.tools[platen], data.time, Vec3(speed, 0.0, v));
-      step(model, data);
-      if (k % 100 == 0) check_run_state(bounds, data, k);
-      if (k % record_every != 0) continue;
-      const double now_delta = speed * (data.time - start), now_area = L * (L - now_delta);
-      const double tau = -(data.tools[ring].force.x() + data.tools[platen].force.x()) / now_area / 1000.0;
-      const double normal = data.tools[platen].force.z() / now_area / 1000.0;
-      const double rise = model.tools[platen].origin_at(data.time).z() - platen_z0;
-      c.displacement.push_back(now_delta);
-      c.tau_kpa.push_back(tau);
-      c.sigma_measured_kpa.push_back(normal);
-      c.dilation.push_back(rise);
-      csv << sigma << ',' << now_delta << ',' << tau << ',' << normal << ',' << rise << '\n';
-      char extra[80];
-      std::snprintf(extra, sizeof extra, "shear %.1f mm, tau %.2f kPa", 1000 * now_delta, tau);
-      progress.update("shear at " + std::to_string(std::lround(sigma)) + " kPa", k, steps, extra, false, k == steps);
-    }
-    // Peak: the largest running mean over 1 mm of shear (the signal is noisy); residual:
-    // the mean over the last fifth.
-    const std::size_t n = c.tau_kpa.size();
-    const std::size_t window = std::max<std::size_t>(1, static_cast<std::size_t>(std::lround(0.001 / (speed * record_every * dt))));
-    double best = -1e300;
-    for (std::size_t k = 0; k + window <= n; ++k) {
-      double sum = 0;
-      for (std::size_t m = k; m < k + window; ++m) sum += c.tau_kpa[m];
-      if (sum / window > best) {
-        best = sum / window;
-        c.peak_at = c.displacement[k + window / 2];
-      }
-    }
-    c.peak_kpa = best;
-    double tail = 0;
-    std::size_t tail_n = 0;
-    for (std::size_t k = n - n / 5; k < n; ++k, ++tail_n) tail += c.tau_kpa[k];
-    c.residual_kpa = tail_n ? tail / tail_n : 0.0;
-    curves.push_back(c);
-  }
+  for (double sigma : stresses) curves.push_back(shear_at(b, sigma, progress, csv));
   progress.done();
   write_file_atomically((fs::path(out) / "shear.csv").string(), csv.str());
 
