@@ -169,6 +169,11 @@ void write_setting_tables(const SweepSpec& spec, const std::vector<SweepSetting>
         "|---|---|---|---|---|---|---|---|---|\n";
   for (const Group& g : groups) {
     const std::string setting = settings[g.setting].label;
+    if (g.draft.n == 0) {  // nothing finished yet: the row says so, with no numbers
+      sc << labels[g.scene] << ",\"" << setting << "\",0,,,,,,,,,,\n";
+      md << "| " << labels[g.scene] << " | " << setting << " | 0 | not run yet | | | | | |\n";
+      continue;
+    }
     sc << labels[g.scene] << ",\"" << setting << "\"," << g.draft.n << ',' << num(g.draft.mean, "%.10g") << ','
        << num(g.draft.se, "%.10g") << ',' << num(g.draft.sd, "%.10g") << ',' << num(g.signal_sd.mean, "%.10g") << ','
        << num(g.vertical.mean, "%.10g") << ',' << num(g.vertical.se, "%.10g") << ',' << num(g.lateral.mean, "%.10g")
