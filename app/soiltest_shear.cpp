@@ -36,7 +36,10 @@ ToolModel part(const std::string& name, const std::vector<TriangleMesh>& slabs) 
   ToolModel t;
   t.name = name;
   t.geometry = std::make_shared<ToolGeometry>(joined(slabs));
-  t.kn = t.ks = 1e9;
+  t.kn = 1e9;
+  // Frictionless, and with no shear spring: no shear dashpot either, whatever the damping's
+  // conventions (PFC's full-shear dashpot acts on sliding contacts too).
+  t.ks = 0.0;
   t.friction = 0.0;
   return t;
 }
@@ -121,12 +124,14 @@ void find_peak(Curve& c) {
   c.peak_kpa = best;
   double tail = 0;
   std::size_t tail_n = 0;
-  for (std::size_t k = n - n / 5; k < n; ++k, ++tail_n) tail += c.tau_kpa[k];
+  for (std::size_t k = n - std::max<std::size_t>(1, n / 5); k < n; ++k, ++tail_n) tail += c.tau_kpa[k];
   c.residual_kpa = tail_n ? tail / tail_n : 0.0;
 }
 
 // One normal stress: consolidate, then shear: the ring and the platen move together at the
-// test's speed, the platen keeping the normal stress on the shrinking area W (L - delta).
+// test's speed. The platen keeps its force, sigma L^2: the upper half's footprint stays L^2, the
+// part of it past the lower box resting on the frictionless shelf, so the shear plane (L (L -
+// delta)) carries sigma while only it resists the shear.
 Curve shear_at(const ShearBench& b, double sigma, Progress& progress, std::ostringstream& csv) {
   Data data = b.bed.data;
   data.time = 0.0;
@@ -152,15 +157,14 @@ Curve shear_at(const ShearBench& b, double sigma, Progress& progress, std::ostri
   const std::string phase = "shear at " + std::to_string(std::lround(sigma)) + " kPa";
   set_tool_velocity(model.tools[ring], data.time, Vec3(speed, 0.0, 0.0));
   for (std::uint64_t k = 1; k <= steps; ++k) {
-    const double area = L * (L - speed * (data.time - start));
-    const double v = servo_speed(data, platen, Vec3::UnitZ(), sigma * 1000.0 * area, b.kn, dt, 0.05);
+    const double v = servo_speed(data, platen, Vec3::UnitZ(), sigma * 1000.0 * area0, b.kn, dt, 0.05);
     set_tool_velocity(model.tools[platen], data.time, Vec3(speed, 0.0, v));
     step(model, data);
     if (k % 100 == 0) check_run_state(b.bounds, data, k);
     if (k % record_every != 0) continue;
     const double delta = speed * (data.time - start), now_area = L * (L - delta);
     const double tau = -(data.tools[ring].force.x() + data.tools[platen].force.x()) / now_area / 1000.0;
-    const double normal = data.tools[platen].force.z() / now_area / 1000.0;
+    const double normal = data.tools[platen].force.z() / area0 / 1000.0;
     const double rise = model.tools[platen].origin_at(data.time).z() - platen_z0;
     c.displacement.push_back(delta);
     c.tau_kpa.push_back(tau);
@@ -189,7 +193,10 @@ std::string run_shear_test(const Scene& scene, const SoilTestOptions& o, const s
   b.split = 0.5 * H;
   b.speed = o.speed > 0 ? o.speed : 0.01;
   const double speed = b.speed;
-  const std::vector<double> stresses = o.normal_stresses.empty() ? std::vector<double>{5, 10, 15, 20} : o.normal_stresses;
+  std::vector<double> stresses = o.normal_stresses.empty() ? std::vector<double>{5, 10, 15, 20} : o.normal_stresses;
+  std::sort(stresses.begin(), stresses.end());
+  if (0.5 * d * (1.0 - scene.bed.diameter_spread) <= 0.002)
+    throw std::invalid_argument(scene.file + ": the shear box's 2 mm gaps would let particles this small through");
   b.test = soil_test_scene(scene, L, L, H);
   // The run-state check's bounds: the upper half travels with the ring beyond x = L.
   b.bounds = b.test;

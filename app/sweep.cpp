@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -42,7 +43,16 @@ std::string out_dir(const SweepSpec& spec, const SweepOptions& o) {
 // or for another: the sweep or its scenes changed since).
 enum class CaseState { absent, partial, finished, failed, stale };
 
-std::string scene_hash(const Scene& scene) { return hex64(fnv1a(scene.text)); }
+// The resolved scene's text, and a user tool's mesh: what makes a case's result.
+std::string scene_hash(const Scene& scene) {
+  std::uint64_t h = fnv1a(scene.text);
+  if (scene.tool.present && scene.tool.kind == "stl") {
+    std::ifstream in(scene.tool.file, std::ios::binary);
+    const std::string mesh((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    h = fnv1a(mesh.data(), mesh.size(), h);
+  }
+  return hex64(h);
+}
 
 CaseState case_state(const SweepCase& c, const std::string& hash) {
   const fs::path dir(c.dir);
@@ -84,6 +94,13 @@ struct Group {
   Replicates effect;       // paired over seeds against the scene's base (one-at-a-time)
   bool has_effect = false;
 };
+
+// A CSV field, quoted, its quotes doubled (labels hold commas and string values their quotes).
+std::string csv_field(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
 
 std::string num(double v, const char* format = "%.6g") {
   char b[64];
@@ -141,7 +158,7 @@ void write_cases_csv(const std::vector<SweepSetting>& settings, const std::vecto
   cc << "case,scene,setting,seed,finished,draft_N,draft_signal_sd_N,vertical_N,lateral_N,bonds_broken,wall_s,folder\n";
   for (const SweepCase& c : cases) {
     const CaseResult& r = results[c.index];
-    cc << c.index << ',' << labels[c.scene] << ",\"" << settings[c.setting].label << "\"," << c.seed << ','
+    cc << c.index << ',' << csv_field(labels[c.scene]) << ',' << csv_field(settings[c.setting].label) << ',' << c.seed << ','
        << (r.done ? 1 : 0);
     if (r.done)
       cc << ',' << num(r.pass.draft_mean, "%.10g") << ',' << num(r.pass.draft_std, "%.10g") << ','
@@ -149,7 +166,7 @@ void write_cases_csv(const std::vector<SweepSetting>& settings, const std::vecto
          << ',' << num(r.pass.wall_seconds, "%.1f");
     else
       cc << ",,,,,,";
-    cc << ',' << c.dir << '\n';
+    cc << ',' << csv_field(c.dir) << '\n';
   }
   write_file_atomically((fs::path(root) / "cases.csv").string(), cc.str());
 
@@ -170,11 +187,11 @@ void write_setting_tables(const SweepSpec& spec, const std::vector<SweepSetting>
   for (const Group& g : groups) {
     const std::string setting = settings[g.setting].label;
     if (g.draft.n == 0) {  // nothing finished yet: the row says so, with no numbers
-      sc << labels[g.scene] << ",\"" << setting << "\",0,,,,,,,,,,\n";
+      sc << csv_field(labels[g.scene]) << ',' << csv_field(setting) << ",0,,,,,,,,,,\n";
       md << "| " << labels[g.scene] << " | " << setting << " | 0 | not run yet | | | | | |\n";
       continue;
     }
-    sc << labels[g.scene] << ",\"" << setting << "\"," << g.draft.n << ',' << num(g.draft.mean, "%.10g") << ','
+    sc << csv_field(labels[g.scene]) << ',' << csv_field(setting) << ',' << g.draft.n << ',' << num(g.draft.mean, "%.10g") << ','
        << num(g.draft.se, "%.10g") << ',' << num(g.draft.sd, "%.10g") << ',' << num(g.signal_sd.mean, "%.10g") << ','
        << num(g.vertical.mean, "%.10g") << ',' << num(g.vertical.se, "%.10g") << ',' << num(g.lateral.mean, "%.10g")
        << ',' << num(g.bonds.mean, "%.10g") << ',';
@@ -315,6 +332,9 @@ int run_sweep_command(const SweepOptions& o) {
   for (const SweepCase& c : cases) {
     if (o.case_index >= 0 && c.index != o.case_index) continue;
     const CaseState state = case_state(c, scene_hash(scenes[c.index]));
+    if (o.case_index >= 0 && state == CaseState::failed && !o.overwrite)
+      throw std::runtime_error("sweep case " + std::to_string(c.index) + " (" + describe(c) + ") failed before (" +
+                               c.dir + "/failed.txt); pass --overwrite to run it again");
     if (o.collect || ((state == CaseState::finished || state == CaseState::failed) && !o.overwrite)) continue;
     if (state == CaseState::stale && !o.overwrite)
       throw std::runtime_error("sweep case " + std::to_string(c.index) + " (" + describe(c) + "): " + c.dir +

@@ -195,12 +195,28 @@ SweepSpec load_sweep(const std::string& path) {
       for (const std::string& k : factor.keys) {
         if (k == "bed.seed" && !spec.seeds.empty())
           fail_at(f, "bed.seed is varied and also given by 'seeds'", "use one of them");
+        // In [set], the key itself (a value, or a table of keys below it) or a value where a table
+        // above it belongs would be overwritten silently.
         if (find_dotted(root, "set." + k)) fail_at(f, "'" + k + "' is both in [set] and varied", "remove it from one");
+        for (std::size_t dot = k.rfind('.'); dot != std::string::npos && dot > 0; dot = k.rfind('.', dot - 1)) {
+          const toml::value* above = find_dotted(root, "set." + k.substr(0, dot));
+          if (above && !above->is_table())
+            fail_at(f, "'" + k + "' is varied under '" + k.substr(0, dot) + "', a value in [set]", "remove one of them");
+        }
+        for (const SweepFactor& other : spec.factors)
+          for (const std::string& ok : other.keys)
+            if (ok == k || ok.rfind(k + ".", 0) == 0 || k.rfind(ok + ".", 0) == 0)
+              fail_at(f, "'" + k + "' is varied by two factors ('" + other.label + "' sets '" + ok + "')",
+                      "give each key to one factor (several keys may share one)");
       }
       factor.label = t.count("label") ? toml::get<std::string>(t.at("label")) : factor.keys[0];
       if (t.count("seeds")) {
         if (spec.seeds.empty()) fail_at(t.at("seeds"), "[[vary]] seeds need the sweep's own 'seeds'", "seeds = [1, 2, 3] at the top");
         factor.seeds = seeds_of(t.at("seeds"));
+        for (std::int64_t seed : factor.seeds)
+          if (std::find(spec.seeds.begin(), spec.seeds.end(), seed) == spec.seeds.end())
+            fail_at(t.at("seeds"), "seed " + std::to_string(seed) + " is not one of the sweep's seeds",
+                    "a factor's effect is paired with the base on the same seed");
       }
       if (t.count("scenes")) {
         const std::vector<std::string> labels = sweep_scene_labels(spec.scenes);
@@ -307,6 +323,11 @@ std::vector<SweepCase> sweep_cases(const SweepSpec& spec, const std::vector<Swee
                  (seed >= 0 ? "seed-" + std::to_string(seed) : std::string("own-seed")))
                     .string();
         c.overlay = case_overlay(spec, settings[g], seed);
+        for (const SweepCase& before : out)  // two settings of one label would share a folder
+          if (before.dir == c.dir)
+            throw SceneError("[error] sweep " + spec.file + ": cases " + std::to_string(before.index) + " and " +
+                             std::to_string(c.index) + " would share " + c.dir + " (a value listed twice, or two " +
+                             "factors of one label)");
         out.push_back(c);
       }
     }

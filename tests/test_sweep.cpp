@@ -251,3 +251,30 @@ TEST(Sweep, AFailingCaseIsRecordedAndTheOthersRun) {
   EXPECT_EQ(rows.at("tiny/base").at("n_seeds"), "1");
   EXPECT_EQ(rows.at("tiny/run.dt_factor=0.95").at("n_seeds"), "0");
 }
+
+TEST(Sweep, ClashingKeysAndSharedFoldersAreRefused) {
+  const fs::path root = fs::temp_directory_path() / "soilbin_sweep_clash";
+  fs::remove_all(root);
+  tiny_scene(root);
+  auto refused = [&](const std::string& text, const std::string& says) {
+    const fs::path file = write(root / "bad.toml", text);
+    try {
+      const SweepSpec spec = load_sweep(file.string());
+      sweep_cases(spec, sweep_settings(spec), "out");
+    } catch (const SceneError& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+      return;
+    }
+    ADD_FAILURE() << "accepted: " << text;
+  };
+  refused("scenes = [\"tiny.toml\"]\nmode = \"grid\"\n[[vary]]\nkey = \"tool.depth\"\nvalues = [0.04]\n"
+          "[[vary]]\nkey = \"tool.depth\"\nvalues = [0.05]\n",
+          "varied by two factors");
+  refused("scenes = [\"tiny.toml\"]\n[[vary]]\nkey = \"tool.depth\"\nvalues = [0.04, 0.04]\n", "would share");
+  refused("scenes = [\"tiny.toml\"]\nseeds = [1, 2]\n[[vary]]\nkey = \"tool.depth\"\nvalues = [0.04]\nseeds = [3]\n",
+          "not one of the sweep's seeds");
+  // A [set] table beside a varied key in it is fine.
+  const fs::path ok = write(root / "ok.toml", "scenes = [\"tiny.toml\"]\n[set]\ntool.speed = 1.0\n"
+                                              "[[vary]]\nkey = \"tool.depth\"\nvalues = [0.04]\n");
+  EXPECT_NO_THROW(load_sweep(ok.string()));
+}
