@@ -206,7 +206,7 @@ void write_study_report(const Study& s, const std::string& root, const std::vect
   };
   figures_of("Velocity fields (Figure 9)", "speed",
              "The disturbed region (red outline on the slices): particles of the slab faster than 5 % of the tool's "
-             "speed, the alpha shape of their centres widened by their radius (DESIGN.md section 5).");
+             "speed, the alpha shape of their centres widened by their radius (docs/scenes.md, [figures]).");
   figures_of("Contact-force fields", "force",
              "Segments join the centres of touching or bonded particles, their width and colour by the force they "
              "carry; the tool's contacts are drawn from the particle to the contact point.");
