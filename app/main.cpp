@@ -90,7 +90,8 @@ int main(int argc, char** argv) {
     c->add_option("study", study.file, "study file (TOML)")->required()->check(CLI::ExistingFile);
     add_out_threads_quiet(c, study.out, "output folder (default output/<folder>-<study>)", study.threads, study.quiet);
     add_case_options(c, study.case_index, study.collect);
-    c->add_flag("--overwrite", study.overwrite, "replace the results of an earlier study in the output folder");
+    c->add_flag("--list", study.list, "print the cases, their folders and states; run nothing");
+    c->add_flag("--overwrite", study.overwrite, "run finished cases again (the folder's earlier results are replaced)");
   }
 
   soilbin::SweepOptions sweep;

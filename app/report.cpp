@@ -26,6 +26,7 @@ std::string f(const char* format, double v) {
   return b;
 }
 
+// Each point's pass on the first seed.
 Plot draft_plot(const Study& s, const std::vector<PassResult>& points, double from, double to, bool window_only) {
   Plot plot;
   plot.title = window_only ? "Stable section: draft against travel" : "Draft against travel distance";
@@ -50,17 +51,32 @@ Plot draft_plot(const Study& s, const std::vector<PassResult>& points, double fr
   return plot;
 }
 
-// Tables 3 and 4 as numbers, for programs: what report.md prints, unrounded. Each draft is one
-// pass (n_seeds 1, no standard error) until the study replicates over bed seeds.
+// Tables 3 and 4 as numbers, for programs: what report.md prints, unrounded. Each draft is the
+// mean over the study's seeds, with its seed-to-seed standard error (null for one seed).
 nlohmann::ordered_json study_json(const Study& s, const std::vector<CalibrationRow>& cal, double chosen,
-                                  const std::vector<PassResult>& points) {
+                                  const ReplicatedPass& at_chosen, const std::vector<ReplicatedPass>& points) {
   nlohmann::ordered_json j;
   j["study"] = s.file;
   j["name"] = s.name;
   j["parameter"] = s.parameter;
+  j["parameter_keys"] = s.parameter_keys;
+  j["unit"] = s.unit;
+  j["set"] = s.set;
+  j["seeds"] = s.seeds;
   j["procedure_check"] = s.procedure_check;
   if (s.procedure_check) j["full_scale_source"] = s.full_scale_source;
   auto or_null = [](bool has, double v) { return has ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); };
+  auto replicates = [&](nlohmann::ordered_json& row, const ReplicatedPass& r) {
+    row["draft_N"] = r.draft.mean;
+    row["signal_sd_N"] = r.passes.empty() ? 0.0 : r.passes[0].draft_std;
+    row["n_seeds"] = r.draft.n;
+    row["seeds"] = r.seeds;
+    nlohmann::ordered_json each = nlohmann::ordered_json::array();
+    for (const PassResult& p : r.passes) each.push_back(p.draft_mean);
+    row["drafts_N"] = each;
+    row["seed_sd_N"] = or_null(r.draft.n > 1, r.draft.sd);
+    row["draft_se_N"] = or_null(r.draft.n > 1, r.draft.se);
+  };
   nlohmann::ordered_json t3;
   t3["scene"] = s.calibration_scene;
   t3["measured_N"] = s.measured;
@@ -84,44 +100,52 @@ nlohmann::ordered_json study_json(const Study& s, const std::vector<CalibrationR
     t3["rows"].push_back(row);
   }
   t3["chosen"] = chosen;
+  nlohmann::ordered_json at;
+  replicates(at, at_chosen);
+  at["relative_error"] = or_null(!s.procedure_check, relative_error(at_chosen.draft.mean, s.measured));
+  t3["at_chosen"] = at;
   j["table3"] = t3;
   nlohmann::ordered_json t4 = nlohmann::ordered_json::array();
   for (std::size_t k = 0; k < s.points.size() && k < points.size(); ++k) {
     const StudyPoint& p = s.points[k];
+    const ReplicatedPass& r = points[k];
     nlohmann::ordered_json row;
     row["point"] = p.name;
     row["scene"] = p.scene;
-    row["draft_N"] = points[k].draft_mean;
-    row["signal_sd_N"] = points[k].draft_std;
-    row["n_seeds"] = 1;
-    row["draft_se_N"] = nullptr;
+    replicates(row, r);
     row["measured_N"] = p.measured;
-    row["relative_error"] = or_null(!s.procedure_check, relative_error(points[k].draft_mean, p.measured));
+    row["relative_error"] = or_null(!s.procedure_check, relative_error(r.draft.mean, p.measured));
     if (s.procedure_check) row["full_scale_N"] = or_null(p.full_scale > 0, p.full_scale);
     row["paper_N"] = p.paper > 0 ? nlohmann::ordered_json(p.paper) : nlohmann::ordered_json(nullptr);
     row["paper_relative_error"] =
         p.paper > 0 ? nlohmann::ordered_json(relative_error(p.paper, p.measured)) : nlohmann::ordered_json(nullptr);
-    row["vertical_N"] = points[k].vertical_mean;
-    row["lateral_N"] = points[k].lateral_mean;
-    row["bonds_broken"] = points[k].bonds_broken;
-    row["disturbed_area_cm2"] = {{"front_speed", points[k].disturbed.front_speed},
-                                 {"front_displacement", points[k].disturbed.front_displacement},
-                                 {"side_speed", points[k].disturbed.side_speed},
-                                 {"side_displacement", points[k].disturbed.side_displacement}};
+    row["vertical_N"] = r.vertical.mean;
+    row["lateral_N"] = r.lateral.mean;
+    row["bonds_broken"] = r.bonds_broken.mean;
+    const DisturbedAreas& d = r.passes[0].disturbed;
+    row["disturbed_area_cm2"] = {{"front_speed", d.front_speed},
+                                 {"front_displacement", d.front_displacement},
+                                 {"side_speed", d.side_speed},
+                                 {"side_displacement", d.side_displacement}};
     t4.push_back(row);
   }
   j["table4"] = t4;
   return j;
 }
 
+std::string se_text(const Replicates& r) { return r.n > 1 ? f("%.0f", r.se) : std::string("-"); }
+
 // Table 3 as the paper has it (relative errors against the measured draft), or in a procedure
 // check the scaled drafts beside the full-scale ones, without relative errors.
-void write_table3(std::ostringstream& md, const Study& s, const std::vector<CalibrationRow>& cal, double chosen) {
+void write_table3(std::ostringstream& md, const Study& s, const std::vector<CalibrationRow>& cal, double chosen,
+                  const ReplicatedPass& at_chosen) {
+  const std::string unit = s.unit.empty() ? "" : " (" + s.unit + ")";
+  const std::string unit_after = s.unit.empty() ? "" : " " + s.unit;
   md << "## Calibration (Table 3)\n\n"
      << "Calibration tool: `" << s.calibration_scene << "`, measured draft " << f("%.0f", s.measured)
      << " N" << (s.procedure_check ? " (full scale)" : "") << ".\n\n";
   if (s.procedure_check) {
-    md << "| " << s.parameter << " (N/m) | soilbin draft, this scaled scene (N) | sd (N) | soilbin at full scale (N) | paper draft (N) |\n"
+    md << "| " << s.parameter << unit << " | soilbin draft, this scaled scene (N) | sd (N) | soilbin at full scale (N) | paper draft (N) |\n"
        << "|---|---|---|---|---|\n";
     for (std::size_t i = 0; i < cal.size(); ++i) {
       const CalibrationRow& r = cal[i];
@@ -131,49 +155,63 @@ void write_table3(std::ostringstream& md, const Study& s, const std::vector<Cali
          << (r.paper > 0 ? f("%.0f", r.paper) : "-") << " |\n";
     }
     md << "\nThe procedure's choice: **" << s.parameter << " = " << f("%.3g", chosen)
-       << " N/m** (the draft nearest the measured one; on a scaled bed this only exercises the procedure).\n\n"
+       << unit_after << "** (the draft nearest the measured one; on a scaled bed this only exercises the procedure).\n\n"
        << "![calibration](calibration.png)\n\n";
     return;
   }
-  md << "| " << s.parameter << " (N/m) | soilbin draft (N) | sd (N) | RE (%) | paper draft (N) | paper RE (%) |\n"
+  md << "| " << s.parameter << unit << " | soilbin draft (N) | sd (N) | RE (%) | paper draft (N) | paper RE (%) |\n"
      << "|---|---|---|---|---|---|\n";
   for (const CalibrationRow& r : cal)
     md << "| " << f("%.4g", r.value) << (r.refined ? " (refined)" : "") << " | " << f("%.0f", r.draft) << " | " << f("%.0f", r.draft_std) << " | "
        << f("%.2f", 100 * r.relative_error) << " | " << (r.paper > 0 ? f("%.0f", r.paper) : "-") << " | "
        << (r.paper > 0 ? f("%.2f", 100 * relative_error(r.paper, s.measured)) : "-") << " |\n";
-  md << "\nChosen: **" << s.parameter << " = " << f("%.3g", chosen) << " N/m** (smallest relative error). "
-     << "The paper chose 1.1e4 N/m.\n\n![calibration](calibration.png)\n\n";
+  md << "\nThe sweep runs on one bed" << (s.seeds.empty() ? std::string() : " (seed " + std::to_string(s.seeds[0]) + ")")
+     << "; sd is the draft's fluctuation over the stable section. Chosen: **" << s.parameter << " = "
+     << f("%.3g", chosen) << unit_after << "** (smallest relative error)"
+     << (s.parameter == "kn" ? "; the paper chose 1.1e4 N/m" : "") << ".\n\n";
+  if (at_chosen.draft.n > 1) {
+    md << "At the chosen value over " << at_chosen.draft.n << " bed seeds: **" << f("%.0f", at_chosen.draft.mean)
+       << " N, standard error " << f("%.0f", at_chosen.draft.se) << " N** (seed-to-seed sd " << f("%.0f", at_chosen.draft.sd)
+       << " N; RE " << f("%.2f", 100 * relative_error(at_chosen.draft.mean, s.measured)) << " %).\n\n";
+  }
+  md << "![calibration](calibration.png)\n\n";
 }
 
-void write_table4(std::ostringstream& md, const Study& s, const std::vector<PassResult>& points) {
+void write_table4(std::ostringstream& md, const Study& s, const std::vector<ReplicatedPass>& points) {
   md << "## Prediction for the four points (Table 4)\n\n";
   if (s.procedure_check) {
     md << "| point | soilbin draft, this scaled scene (N) | sd (N) | soilbin at full scale (N) | measured (N) | paper draft (N) |\n"
        << "|---|---|---|---|---|---|\n";
     for (std::size_t k = 0; k < s.points.size(); ++k) {
       const StudyPoint& p = s.points[k];
-      md << "| " << p.name << " | " << f("%.0f", points[k].draft_mean) << " | " << f("%.0f", points[k].draft_std) << " | "
-         << (p.full_scale > 0 ? f("%.0f", p.full_scale) : "-") << " | " << f("%.0f", p.measured) << " | "
+      md << "| " << p.name << " | " << f("%.0f", points[k].draft.mean) << " | " << f("%.0f", points[k].passes[0].draft_std)
+         << " | " << (p.full_scale > 0 ? f("%.0f", p.full_scale) : "-") << " | " << f("%.0f", p.measured) << " | "
          << (p.paper > 0 ? f("%.0f", p.paper) : "-") << " |\n";
     }
     md << "\nFull scale: " << (s.full_scale_source.empty() ? std::string("not given") : s.full_scale_source) << ".\n";
     return;
   }
-  md << "| point | soilbin draft (N) | sd (N) | measured (N) | RE (%) | paper draft (N) | paper RE (%) |\n"
-     << "|---|---|---|---|---|---|---|\n";
+  md << "| point | soilbin draft (N) | se (N) | seeds | measured (N) | RE (%) | paper draft (N) | paper RE (%) | signal sd (N) |\n"
+     << "|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < s.points.size(); ++k) {
     const StudyPoint& p = s.points[k];
-    md << "| " << p.name << " | " << f("%.0f", points[k].draft_mean) << " | " << f("%.0f", points[k].draft_std) << " | "
-       << f("%.0f", p.measured) << " | " << f("%.2f", 100 * relative_error(points[k].draft_mean, p.measured)) << " | "
+    const ReplicatedPass& r = points[k];
+    md << "| " << p.name << " | " << f("%.0f", r.draft.mean) << " | " << se_text(r.draft) << " | " << r.draft.n << " | "
+       << f("%.0f", p.measured) << " | " << f("%.2f", 100 * relative_error(r.draft.mean, p.measured)) << " | "
        << (p.paper > 0 ? f("%.0f", p.paper) : "-") << " | "
-       << (p.paper > 0 ? f("%.2f", 100 * relative_error(p.paper, p.measured)) : "-") << " |\n";
+       << (p.paper > 0 ? f("%.2f", 100 * relative_error(p.paper, p.measured)) : "-") << " | "
+       << f("%.0f", r.passes[0].draft_std) << " |\n";
   }
+  md << "\nsoilbin draft: the mean over the bed seeds; se: its seed-to-seed standard error (- for one seed); "
+     << "signal sd: the draft's fluctuation over the stable section of the first seed's pass.\n";
 }
 
 }  // namespace
 
 void write_study_report(const Study& s, const std::string& root, const std::vector<CalibrationRow>& cal, double chosen,
-                        const std::vector<PassResult>& points) {
+                        const ReplicatedPass& at_chosen, const std::vector<ReplicatedPass>& replicated_points) {
+  std::vector<PassResult> points;  // each point's pass on the first seed: the figures and force plots
+  for (const ReplicatedPass& r : replicated_points) points.push_back(r.passes.at(0));
   const Scene first = load_scene(s.points.empty() ? s.calibration_scene : s.points[0].scene);
   const double from = first.run.stable_from, to = first.run.stable_to;
   draw_plot(draft_plot(s, points, from, to, false), (fs::path(root) / "fig7_draft_vs_travel.png").string());
@@ -202,8 +240,9 @@ void write_study_report(const Study& s, const std::string& root, const std::vect
        << "results stand beside it (" << (s.full_scale_source.empty() ? std::string("source not given") : s.full_scale_source)
        << ").\n\n";
   md << "![the tools](fig1_tools.png)\n\n";
-  write_table3(md, s, cal, chosen);
-  write_table4(md, s, points);
+  if (!s.set.empty()) md << "Scene keys set for every pass of the study (`[set]`):\n\n```toml\n" << s.set << "```\n\n";
+  write_table3(md, s, cal, chosen, at_chosen);
+  write_table4(md, s, replicated_points);
   // Rankings: ours, the measurements', the paper's.
   auto ranking = [&](auto value) {
     std::vector<std::size_t> order(s.points.size());
@@ -213,7 +252,7 @@ void write_study_report(const Study& s, const std::string& root, const std::vect
     for (std::size_t k : order) out += (out.empty() ? "" : " < ") + s.points[k].name;
     return out;
   };
-  md << "\nRanking by draft: soilbin " << ranking([&](std::size_t k) { return points[k].draft_mean; })
+  md << "\nRanking by draft: soilbin " << ranking([&](std::size_t k) { return replicated_points[k].draft.mean; })
      << "; measured " << ranking([&](std::size_t k) { return s.points[k].measured; });
   if (std::all_of(s.points.begin(), s.points.end(), [](const StudyPoint& p) { return p.paper > 0; }))
     md << "; paper " << ranking([&](std::size_t k) { return s.points[k].paper; });
@@ -225,8 +264,8 @@ void write_study_report(const Study& s, const std::string& root, const std::vect
     md << "| " << s.points[k].name << " | " << area(points[k].disturbed.front_speed) << " | "
        << area(points[k].disturbed.front_displacement) << " | " << area(points[k].disturbed.side_speed) << " | "
        << area(points[k].disturbed.side_displacement) << " | "
-       << f("%.0f", points[k].vertical_mean) << " | "
-       << f("%.0f", points[k].lateral_mean) << " | " << points[k].bonds_broken << " | " << points[k].particles << " | "
+       << f("%.0f", replicated_points[k].vertical.mean) << " | "
+       << f("%.0f", replicated_points[k].lateral.mean) << " | " << f("%.0f", replicated_points[k].bonds_broken.mean) << " | " << points[k].particles << " | "
        << points[k].steps << " | " << f("%.0f", points[k].wall_seconds) << " |\n";
   md << "\n![draft against travel](fig7_draft_vs_travel.png)\n\n![stable section](fig8_stable_section.png)\n\n";
   // Figures 9 and 10: each point's fields at its first snapshot (written by its pass).
@@ -263,7 +302,7 @@ void write_study_report(const Study& s, const std::string& root, const std::vect
              "carry; the tool's contacts are drawn from the particle to the contact point.");
   figures_of("Displacement fields", "displacement", "Displacement of each particle since the start of the pass.");
   write_file_atomically((fs::path(root) / "report.md").string(), md.str());
-  write_file_atomically((fs::path(root) / "study.json").string(), study_json(s, cal, chosen, points).dump(2) + "\n");
+  write_file_atomically((fs::path(root) / "study.json").string(), study_json(s, cal, chosen, at_chosen, replicated_points).dump(2) + "\n");
 }
 
 }  // namespace soilbin

@@ -1,6 +1,7 @@
 #pragma once
 // Scene files (TOML). Every key is checked: unknown keys, wrong types and values out of
 // range are errors that name the file, the line and the key, before any work starts.
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -98,26 +99,34 @@ std::vector<ResolvedValue> resolved_values(const std::string& path, const std::s
 // to the same double, strings quoted.
 std::string toml_number(double value);
 
-// A study (docs/paper.md): calibrate a parameter of the soil on one tool against a
-// measured draft, then predict the draft of other tools with the chosen value.
+// A study (docs/paper.md): calibrate one parameter on one tool against a measured draft,
+// then predict the draft of other tools with the chosen value.
 struct StudyPoint {
   std::string name;          // e.g. T1
   std::string scene;         // its scene file
   double measured = 0.0;     // measured draft, N
-  double paper = 0.0;        // the paper's simulated draft, N (0: none)
+  double paper = 0.0;        // the paper's simulated drafts, N (0: none)
   double full_scale = 0.0;   // a procedure check's full-scale soilbin draft to stand beside, N (0: none)
 };
 
 struct Study {
   std::string file, name;
   std::string calibration_scene;
-  std::string parameter = "kn";          // kn sets kn = ks of the particles
+  std::string parameter = "kn";          // its label: "kn" (particles.kn = particles.ks) or a scene key
+  std::vector<std::string> parameter_keys = {"particles.kn", "particles.ks"};  // the keys it sets
+  std::string unit = "N/m";              // the parameter's unit, for tables and plots ("" for none)
   std::vector<double> values;            // the sweep
   double measured = 0.0;                 // measured draft of the calibration tool, N
   std::vector<double> paper_values;      // the paper's simulated drafts of the sweep (optional)
   int refine = 0;                        // extra passes of a bracketing root search after the sweep
   double refine_tolerance = 0.01;        // stop when |draft - measured| / measured is below this
   std::vector<StudyPoint> points;
+  // Scene keys laid over every scene of the study ([set]), as `dotted.key = value` lines.
+  std::string set;
+  // Bed seeds: the sweep and its refinement run on the first; the chosen value on the
+  // calibration tool and every point run on each (the seed-to-seed error bars). Empty: each
+  // scene's own seed, one pass each.
+  std::vector<std::int64_t> seeds;
   // A procedure check runs the procedure on a scaled scene: its drafts are not compared with the
   // full-scale measurements (no relative errors); full-scale results from `full_scale_source`
   // stand beside them instead.
@@ -128,7 +137,11 @@ struct Study {
 
 Study load_study(const std::string& path);
 
-// The scene with the study's parameter set to `value` (kn: particle kn = ks = value).
-Scene with_parameter(Scene scene, const std::string& parameter, double value);
+// The study's overlay for one pass: its [set], the parameter's keys at `value` (none if NaN)
+// and bed.seed (none if negative), as a TOML document.
+std::string study_overlay(const Study& study, double value, std::int64_t seed);
+
+// The scene of a study's pass: `path` with study_overlay(study, value, seed) laid over it.
+Scene study_scene(const Study& study, const std::string& path, double value, std::int64_t seed);
 
 }  // namespace soilbin

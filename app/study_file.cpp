@@ -1,7 +1,15 @@
 // Study files (TOML): the calibration and the points, every key checked.
 #include <string>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <set>
+#include <sstream>
+
 #include "app/scene.hpp"
+#include "app/toml_overlay.hpp"
 #include "app/toml_table.hpp"
 
 namespace soilbin {
@@ -14,6 +22,21 @@ std::string beside(const std::string& file, const std::string& relative) {
   if (relative.empty() || relative[0] == '/') return relative;
   const std::string dir = file.find('/') == std::string::npos ? "." : file.substr(0, file.rfind('/'));
   return dir + "/" + relative;
+}
+
+// A table as `dotted.key = value` lines, in key order: a TOML document that reads back to the
+// same table, and one a reader takes in at a glance.
+void flatten(const toml::value& table, const std::string& prefix, std::string& out) {
+  std::vector<std::string> keys;
+  for (const auto& kv : table.as_table()) keys.push_back(kv.first);
+  std::sort(keys.begin(), keys.end());
+  for (const std::string& k : keys) {
+    const toml::value& v = table.as_table().at(k);
+    if (v.is_table())
+      flatten(v, prefix + k + ".", out);
+    else
+      out += prefix + k + " = " + (v.is_floating() ? toml_number(v.as_floating()) : toml::format(v)) + "\n";
+  }
 }
 
 }  // namespace
@@ -30,12 +53,25 @@ Study load_study(const std::string& path) {
   if (!cal.value()) throw SceneError("[error] study " + path + ": needs a [calibration] table");
   s.calibration_scene = beside(path, cal.text("scene", ""));
   if (s.calibration_scene.empty()) Table::fail(*cal.value(), "[calibration] needs scene = \"...\"", "the calibration tool's scene");
+  // The parameter: "kn" (the paper's, particles.kn = particles.ks) or any scene key.
   s.parameter = cal.text("parameter", "kn");
-  if (s.parameter != "kn") Table::fail(*cal.raw("parameter"), "[calibration] parameter must be \"kn\"", "the only one so far");
+  if (s.parameter != "kn") {
+    if (s.parameter.empty() || s.parameter.front() == '.' || s.parameter.back() == '.' ||
+        s.parameter.find("..") != std::string::npos || s.parameter == "bed.seed")
+      Table::fail(*cal.raw("parameter"), "[calibration] parameter '" + s.parameter + "' is not a scene key to calibrate",
+                  "\"kn\" (particles.kn = particles.ks) or a dotted scene key, e.g. \"tool.friction\"");
+    s.parameter_keys = {s.parameter};
+  }
+  s.unit = cal.text("unit", s.parameter == "kn" ? "N/m" : "");
   s.values = cal.numbers("values");
-  if (s.values.empty()) s.values = {9.0e3, 1.0e4, 1.1e4, 1.2e4, 1.3e4};
-  for (double v : s.values)
-    if (!(v > 0)) Table::fail(*cal.raw("values"), "[calibration] values must be positive", "stiffness in N/m");
+  if (s.values.empty() && s.parameter == "kn") s.values = {9.0e3, 1.0e4, 1.1e4, 1.2e4, 1.3e4};
+  if (s.values.empty()) Table::fail(*cal.value(), "[calibration] needs values = [ ... ]", "the sweep of " + s.parameter);
+  if (s.parameter == "kn")
+    for (double v : s.values)
+      if (!(v > 0)) Table::fail(*cal.raw("values"), "[calibration] values must be positive", "stiffness in N/m");
+  for (std::size_t a = 0; a < s.values.size(); ++a)
+    for (std::size_t b = a + 1; b < s.values.size(); ++b)
+      if (s.values[a] == s.values[b]) Table::fail(*cal.raw("values"), "[calibration] values lists a value twice", "");
   s.measured = cal.number("measured", 2021.0, 1e-9, 1e12);
   s.paper_values = cal.numbers("paper");
   if (!s.paper_values.empty() && s.paper_values.size() != s.values.size())
@@ -61,18 +97,44 @@ Study load_study(const std::string& path) {
     s.points.push_back(sp);
   }
   points.finish();
+  if (const toml::value* set = top.raw("set")) {
+    top.table("set");  // read: its keys are checked as scene keys below
+    if (!set->is_table()) Table::fail(*set, "[set] must be a table", "scene keys laid over every scene of the study");
+    for (const std::string& k : s.parameter_keys)
+      if (find_dotted(*set, k)) Table::fail(*set, "[set] sets '" + k + "', the calibrated parameter", "remove one of them");
+    if (find_dotted(*set, "bed.seed") && top.has("seeds"))
+      Table::fail(*set, "[set] sets bed.seed and the study has seeds", "use one of them");
+    flatten(*set, "", s.set);
+  }
+  for (long long seed : top.integers("seeds", 0, std::numeric_limits<std::int32_t>::max())) {
+    for (std::int64_t before : s.seeds)
+      if (before == seed) Table::fail(*top.raw("seeds"), "seed " + std::to_string(seed) + " is listed twice", "");
+    s.seeds.push_back(seed);
+  }
+  // Every value of the sweep is checked as a scene of the calibration tool before any work.
+  for (double v : s.values) study_scene(s, s.calibration_scene, v, s.seeds.empty() ? -1 : s.seeds.front());
+  for (const StudyPoint& p : s.points) study_scene(s, p.scene, std::numeric_limits<double>::quiet_NaN(), -1);
   top.finish();
   return s;
 }
 
-Scene with_parameter(Scene scene, const std::string& parameter, double value) {
-  if (parameter == "kn") {
-    scene.bed.material.kn = value;
-    scene.bed.material.ks = value;
-  } else {
-    throw SceneError("unknown study parameter '" + parameter + "'");
+std::string study_overlay(const Study& study, double value, std::int64_t seed) {
+  toml::value doc = toml::table{};
+  if (!study.set.empty()) {
+    std::istringstream in(study.set);
+    doc = toml::parse(in, study.file + " [set]");
   }
-  return scene;
+  if (!std::isnan(value)) {
+    std::istringstream in("x = " + toml_number(value));
+    const toml::value literal = toml::find(toml::parse(in, "value"), "x");
+    for (const std::string& k : study.parameter_keys) set_dotted(doc, k, literal);
+  }
+  if (seed >= 0) set_dotted(doc, "bed.seed", toml::value(static_cast<toml::integer>(seed)));
+  return toml::format(doc);
+}
+
+Scene study_scene(const Study& study, const std::string& path, double value, std::int64_t seed) {
+  return load_scene(path, study_overlay(study, value, seed), study.file + " ([set], " + study.parameter + ", seed)");
 }
 
 }  // namespace soilbin

@@ -19,12 +19,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "app/case_folder.hpp"
 #include "app/output_folder.hpp"
 #include "app/pass.hpp"
 #include "app/scene.hpp"
 #include "render/plot.hpp"
 #include "sim/checkpoint.hpp"
-#include "sim/hash.hpp"
 
 namespace soilbin {
 
@@ -37,63 +37,6 @@ std::string out_dir(const SweepSpec& spec, const SweepOptions& o) {
                                                 fs::path(spec.file).stem().string()))
                              .string()
                        : o.out;
-}
-
-// What a case folder holds: nothing, a killed pass, or a finished one (for this very scene,
-// or for another: the sweep or its scenes changed since).
-enum class CaseState { absent, partial, finished, failed, stale };
-
-// The resolved scene's values, and a user tool's mesh: what makes a case's result. (Cases run
-// before scenes composed recorded `scene_hash`, the hash of the files' text; `text_hash` reads them.)
-std::uint64_t with_mesh(const Scene& scene, std::uint64_t h) {
-  if (scene.tool.present && scene.tool.kind == "stl") {
-    std::ifstream in(scene.tool.file, std::ios::binary);
-    const std::string mesh((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    h = fnv1a(mesh.data(), mesh.size(), h);
-  }
-  return h;
-}
-std::string values_hash(const Scene& scene) { return hex64(with_mesh(scene, fnv1a(scene.resolved))); }
-std::string text_hash(const Scene& scene) { return hex64(with_mesh(scene, fnv1a(scene.text))); }
-
-// A case recorded under the old text hash that still matches its scene gets the values hash
-// added, so that it survives its scene being split into files or commented.
-CaseState case_state(const SweepCase& c, const Scene& scene) {
-  const fs::path dir(c.dir);
-  const fs::path record = dir / "case.json";
-  std::ifstream in(record);
-  if (!in) return fs::exists(dir / "summary.json") ? CaseState::stale : CaseState::absent;
-  nlohmann::ordered_json j;
-  try {
-    j = nlohmann::ordered_json::parse(in);
-  } catch (const std::exception&) {
-    return CaseState::stale;
-  }
-  in.close();
-  bool same = false;
-  if (j.contains("values_hash") && j["values_hash"].is_string()) {
-    same = j["values_hash"] == values_hash(scene);
-  } else if (j.contains("scene_hash") && j["scene_hash"].is_string() && j["scene_hash"] == text_hash(scene)) {
-    same = true;
-    j["values_hash"] = values_hash(scene);
-    write_file_atomically(record.string(), j.dump(2) + "\n");
-  }
-  if (!same) return fs::exists(dir / "summary.json") || fs::exists(dir / "pass.sbck") ? CaseState::stale : CaseState::absent;
-  if (fs::exists(dir / "summary.json")) return CaseState::finished;
-  if (fs::exists(dir / "failed.txt")) return CaseState::failed;
-  if (fs::exists(dir / "pass.sbck")) return CaseState::partial;
-  return CaseState::absent;
-}
-
-const char* state_name(CaseState s) {
-  switch (s) {
-    case CaseState::absent: return "to run";
-    case CaseState::partial: return "killed (will resume)";
-    case CaseState::finished: return "finished";
-    case CaseState::failed: return "failed (failed.txt says why; --overwrite to run it again)";
-    case CaseState::stale: return "stale (its scene changed; --overwrite to run it again)";
-  }
-  return "?";
 }
 
 struct CaseResult {
@@ -336,7 +279,7 @@ int run_sweep_command(const SweepOptions& o) {
   if (o.list) {
     for (const SweepCase& c : cases)
       std::printf("%4d  %-40s %s  [%s]\n", c.index, describe(c).c_str(), c.dir.c_str(),
-                  state_name(case_state(c, scenes[c.index])));
+                  case_state_name(case_state(c.dir, scenes[c.index])));
     return 0;
   }
   if (!o.collect) claim_output_folder(root, FolderPolicy::resume);  // cases share it; each claims its own folder
@@ -345,7 +288,7 @@ int run_sweep_command(const SweepOptions& o) {
   std::vector<int> to_run;
   for (const SweepCase& c : cases) {
     if (o.case_index >= 0 && c.index != o.case_index) continue;
-    const CaseState state = case_state(c, scenes[c.index]);
+    const CaseState state = case_state(c.dir, scenes[c.index]);
     if (o.case_index >= 0 && state == CaseState::failed && !o.overwrite)
       throw std::runtime_error("sweep case " + std::to_string(c.index) + " (" + describe(c) + ") failed before (" +
                                c.dir + "/failed.txt); pass --overwrite to run it again");
@@ -371,26 +314,18 @@ int run_sweep_command(const SweepOptions& o) {
       std::fprintf(stderr, "== sweep case %d (%zu of %zu to run%s): %s\n", c.index, n + 1, to_run.size(), eta.c_str(),
                    describe(c).c_str());
     }
-    const CaseState state = case_state(c, scene);
-    const bool resume = state == CaseState::partial && !o.overwrite;
-    if (!resume) {
-      claim_output_folder(c.dir, FolderPolicy::overwrite);
-      nlohmann::ordered_json j;
-      j["sweep"] = o.file;
-      j["case"] = c.index;
-      j["scene"] = spec.scenes[c.scene];
-      j["setting"] = settings[c.setting].label;
-      j["seed"] = c.seed;
-      j["overlay"] = c.overlay;
-      j["values_hash"] = values_hash(scene);
-      write_file_atomically((fs::path(c.dir) / "case.json").string(), j.dump(2) + "\n");
-    }
+    nlohmann::ordered_json j;
+    j["sweep"] = o.file;
+    j["case"] = c.index;
+    j["scene"] = spec.scenes[c.scene];
+    j["setting"] = settings[c.setting].label;
+    j["seed"] = c.seed;
+    j["overlay"] = c.overlay;
     // A case that fails (an unstable setting, say) is recorded and the sweep goes on: the
     // other cases do not depend on it.
     try {
-      results[c.index] = {true, run_pass(scene, c.dir, o.quiet, resume ? FolderPolicy::resume : FolderPolicy::prepared)};
+      results[c.index] = {true, run_case(scene, c.dir, j, o.quiet, o.overwrite)};
     } catch (const std::exception& e) {
-      write_file_atomically((fs::path(c.dir) / "failed.txt").string(), std::string(e.what()) + "\n");
       std::fprintf(stderr, "== sweep case %d failed: %s\n", c.index, e.what());
       ++failures;
     }
@@ -400,7 +335,7 @@ int run_sweep_command(const SweepOptions& o) {
   std::size_t missing = 0;
   for (const SweepCase& c : cases) {
     if (results[c.index].done) continue;
-    if (case_state(c, scenes[c.index]) == CaseState::finished)
+    if (case_state(c.dir, scenes[c.index]) == CaseState::finished)
       results[c.index] = {true, read_pass(c.dir)};
     else
       ++missing;

@@ -88,6 +88,21 @@ class Table {
     return out;
   }
 
+  std::vector<long long> integers(const std::string& key, long long lo, long long hi) {
+    std::vector<long long> out;
+    const toml::value* x = take(key);
+    if (!x) return out;
+    if (!x->is_array()) fail(*x, "key '" + where(key) + "' must be an array of integers", "found " + type_name(*x));
+    for (const toml::value& e : x->as_array()) {
+      if (!e.is_integer()) fail(e, "key '" + where(key) + "' must hold integers only", "found " + type_name(e));
+      if (e.as_integer() < lo || e.as_integer() > hi)
+        fail(e, "key '" + where(key) + "' = " + std::to_string(e.as_integer()) + " is out of range [" +
+                    std::to_string(lo) + ", " + std::to_string(hi) + "]", "out of range");
+      out.push_back(e.as_integer());
+    }
+    return out;
+  }
+
   std::vector<std::string> texts(const std::string& key) {
     std::vector<std::string> out;
     const toml::value* x = take(key);

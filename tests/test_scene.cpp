@@ -52,7 +52,7 @@ TEST(Scene, TheShippedScenesLoad) {
   EXPECT_DOUBLE_EQ(paper.model.bond.kn, 4e5);
   EXPECT_DOUBLE_EQ(paper.model.damping.local, 0.7);
   EXPECT_DOUBLE_EQ(paper.bed.material.kn, 1.1e4);
-  const Study study = load_study(std::string(SOILBIN_SCENES) + "/paper/study.toml");
+  const Study study = load_study(std::string(SOILBIN_SCENES) + "/paper/study-kn.toml");
   EXPECT_EQ(study.values.size(), 5u);
   EXPECT_DOUBLE_EQ(study.measured, 2021.0);
   ASSERT_EQ(study.points.size(), 4u);
@@ -215,7 +215,7 @@ TEST(Scene, ShippedScenesResolveToTheirRecordedValues) {
   for (const char* folder : {"paper", "quick"}) {
     for (const auto& entry : fs::directory_iterator(fs::path(SOILBIN_SCENES) / folder)) {
       const std::string stem = entry.path().stem().string();
-      if (entry.path().extension() != ".toml" || stem == "study") continue;
+      if (entry.path().extension() != ".toml" || stem.rfind("study", 0) == 0) continue;
       const std::string resolved = load_scene(entry.path().string()).resolved;
       const fs::path ref = fs::path(SOILBIN_REFERENCES) / "scenes" / (std::string(folder) + "-" + stem + ".txt");
       if (std::getenv("SOILBIN_UPDATE_REFERENCES")) {

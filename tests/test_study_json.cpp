@@ -13,6 +13,8 @@
 #include <regex>
 #include <sstream>
 
+#include "app/case_folder.hpp"
+#include "app/scene.hpp"
 #include "tests/cli_helpers.hpp"
 
 namespace fs = std::filesystem;
@@ -21,9 +23,13 @@ namespace {
 
 using soilbin::testing::slurp;
 
-// A finished pass as the study reads it back: summary.json and a force.csv of a few rows.
-void fake_pass(const fs::path& dir, double draft, double sd, double vertical) {
+// A finished pass as the study reads it back: summary.json, a force.csv of a few rows and the
+// case.json that ties it to its scene (the study's scene for that case, so it is not stale).
+void fake_pass(const fs::path& dir, double draft, double sd, double vertical, const soilbin::Scene& scene) {
   fs::create_directories(dir);
+  nlohmann::ordered_json record;
+  record["values_hash"] = soilbin::values_hash(scene);
+  std::ofstream(dir / "case.json") << record.dump(2);
   nlohmann::json j;
   j["draft_mean"] = draft;
   j["draft_std"] = sd;
@@ -47,24 +53,32 @@ const double kKn[] = {9e3, 1e4, 1.1e4, 1.2e4, 1.3e4};
 const double kCal[] = {1800.0, 1950.0, 2030.0, 2110.0, 2200.0};  // 1.1e4 is nearest the measured 2021 N
 const std::map<std::string, double> kDrafts = {{"T1", 4000.0}, {"T2", 3100.0}, {"T3", 2900.25}, {"T4", 2700.0}};
 
+void run_collect(const fs::path& root, const std::string& study_file) {
+  const std::string cmd = std::string(SOILBIN_EXE) + " study " + study_file + " --collect --out " + root.string() + " > " +
+                          (root / "collect.log").string() + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cmd << "\n" << slurp(root / "collect.log");
+}
+
 // The study collected from made-up finished cases into `root`.
 void collect_fake_study(const fs::path& root, const std::string& study) {
   fs::remove_all(root);
+  const std::string file = std::string(SOILBIN_SCENES) + "/" + study;
+  const soilbin::Study s = soilbin::load_study(file);
   for (int k = 0; k < 5; ++k) {
     char name[32];
     std::snprintf(name, sizeof name, "kn-%.6g", kKn[k]);
-    fake_pass(root / "calibration" / name, kCal[k], 50.0 + k, -100.0);
+    fake_pass(root / "calibration" / name, kCal[k], 50.0 + k, -100.0, soilbin::study_scene(s, s.calibration_scene, kKn[k], -1));
   }
-  for (const auto& [point, draft] : kDrafts) fake_pass(root / "points" / point, draft, 80.0, -500.0);
-  const std::string cmd = std::string(SOILBIN_EXE) + " study " + SOILBIN_SCENES + "/" + study + " --collect --out " +
-                          root.string() + " > /dev/null 2>&1";
-  const int status = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cmd;
+  for (const soilbin::StudyPoint& p : s.points)
+    fake_pass(root / "points" / p.name, kDrafts.at(p.name), 80.0, -500.0, soilbin::study_scene(s, p.scene, 1.1e4, -1));
+  fs::create_directories(root);
+  run_collect(root, file);
 }
 
 TEST(StudyJson, HoldsTheTablesThatReportMdPrints) {
   const fs::path root = fs::temp_directory_path() / "soilbin_study_json";
-  collect_fake_study(root, "paper/study.toml");
+  collect_fake_study(root, "paper/study-kn.toml");
   const double* kn = kKn;
   const double* cal = kCal;
   const auto& drafts = kDrafts;
@@ -86,14 +100,15 @@ TEST(StudyJson, HoldsTheTablesThatReportMdPrints) {
     EXPECT_EQ(draft, drafts.at(point));
     EXPECT_NEAR(re, std::abs(draft - measured) / measured, 1e-12);
     EXPECT_EQ(row["n_seeds"], 1);
-    // report.md's Table 4 row: | point | draft | sd | measured | RE (%) | paper | paper RE |
-    const std::regex line("\\| " + point + " \\| ([0-9]+) \\| ([0-9]+) \\| ([0-9]+) \\| ([0-9.]+) \\|");
+    EXPECT_TRUE(row["draft_se_N"].is_null()) << "one seed: no standard error";
+    // report.md's Table 4 row: | point | draft | se | seeds | measured | RE (%) | paper | paper RE | signal sd |
+    const std::regex line("\\| " + point + " \\| ([0-9]+) \\| - \\| 1 \\| ([0-9]+) \\| ([0-9.]+) \\| [0-9]+ \\| [0-9.]+ \\| ([0-9]+) \\|");
     std::smatch m;
-    ASSERT_TRUE(std::regex_search(md, m, line)) << point;
+    ASSERT_TRUE(std::regex_search(md, m, line)) << point << "\n" << md;
     EXPECT_EQ(std::stod(m[1]), std::round(draft));
-    EXPECT_EQ(std::stod(m[2]), std::round(row["signal_sd_N"].get<double>()));
-    EXPECT_EQ(std::stod(m[3]), std::round(measured));
-    EXPECT_NEAR(std::stod(m[4]), 100 * re, 0.005 + 1e-9);
+    EXPECT_EQ(std::stod(m[2]), std::round(measured));
+    EXPECT_NEAR(std::stod(m[3]), 100 * re, 0.005 + 1e-9);
+    EXPECT_EQ(std::stod(m[4]), std::round(row["signal_sd_N"].get<double>()));
   }
 }
 
@@ -113,4 +128,74 @@ TEST(StudyJson, AProcedureCheckIsNotScoredAgainstFullScaleMeasurements) {
   // The full-scale T1 stands beside the scaled one: | T1 | 4000 | 80 | 3155 | 4474 | 4332 |
   EXPECT_NE(md.find("| T1 | 4000 | 80 | 3155 | 4474 | 4332 |"), std::string::npos) << md;
   EXPECT_EQ(j["table3"]["chosen"], 1.1e4);
+}
+
+// A study of another parameter (soil-tool friction), its protocol in [set], replicated over
+// two seeds: Table 3's value at the chosen friction and Table 4's drafts are the means over
+// the seeds with their standard errors, computed from the cases' own summaries.
+TEST(StudyJson, AReplicatedStudyReportsMeansAndStandardErrorsOverSeeds) {
+  const fs::path root = fs::temp_directory_path() / "soilbin_study_replicated";
+  fs::remove_all(root);
+  fs::create_directories(root);
+  const std::string scenes = SOILBIN_SCENES;
+  const fs::path file = root / "study.toml";
+  std::ofstream(file) << "name = \"friction study\"\nseeds = [1, 2]\n"
+                      << "[set]\nparticles.kn = 3.0e4\nparticles.ks = 3.0e4\n"
+                      << "[calibration]\nscene = \"" << scenes << "/quick/calibration.toml\"\n"
+                      << "parameter = \"tool.friction\"\nvalues = [0.1, 0.3]\nmeasured = 2021.0\n"
+                      << "[points.T1]\nscene = \"" << scenes << "/quick/T1.toml\"\nmeasured = 4474.0\n"
+                      << "[points.T2]\nscene = \"" << scenes << "/quick/T2.toml\"\nmeasured = 2943.0\n";
+  const soilbin::Study s = soilbin::load_study(file.string());
+  ASSERT_EQ(s.parameter_keys, std::vector<std::string>{"tool.friction"});
+  // The overlay reaches the scene: the protocol's stiffness, the friction, the seed.
+  const soilbin::Scene probe = soilbin::study_scene(s, s.calibration_scene, 0.3, 2);
+  EXPECT_DOUBLE_EQ(probe.bed.material.kn, 3e4);
+  EXPECT_DOUBLE_EQ(probe.tool.friction, 0.3);
+  EXPECT_EQ(probe.bed.seed, 2u);
+  // The sweep on seed 1 (0.3 is nearer 2021 N), the chosen value on seed 2, the points on both.
+  fake_pass(root / "out/calibration/tool.friction-0.1", 1700.0, 40.0, -90.0, soilbin::study_scene(s, s.calibration_scene, 0.1, 1));
+  fake_pass(root / "out/calibration/tool.friction-0.3", 2000.0, 40.0, -90.0, soilbin::study_scene(s, s.calibration_scene, 0.3, 1));
+  fake_pass(root / "out/calibration/tool.friction-0.3-seed-2", 2040.0, 41.0, -95.0,
+            soilbin::study_scene(s, s.calibration_scene, 0.3, 2));
+  const double t1[] = {4000.0, 4100.0}, t2[] = {2900.0, 2960.0};
+  fake_pass(root / "out/points/T1", t1[0], 80.0, -500.0, soilbin::study_scene(s, s.points[0].scene, 0.3, 1));
+  fake_pass(root / "out/points/T1-seed-2", t1[1], 81.0, -510.0, soilbin::study_scene(s, s.points[0].scene, 0.3, 2));
+  fake_pass(root / "out/points/T2", t2[0], 70.0, -400.0, soilbin::study_scene(s, s.points[1].scene, 0.3, 1));
+  fake_pass(root / "out/points/T2-seed-2", t2[1], 71.0, -410.0, soilbin::study_scene(s, s.points[1].scene, 0.3, 2));
+  run_collect(root / "out", file.string());
+  const nlohmann::json j = nlohmann::json::parse(slurp(root / "out/study.json"));
+  const std::string md = slurp(root / "out/report.md");
+  EXPECT_EQ(j["table3"]["chosen"], 0.3);
+  const auto& at = j["table3"]["at_chosen"];
+  EXPECT_EQ(at["n_seeds"], 2);
+  EXPECT_DOUBLE_EQ(at["draft_N"].get<double>(), 2020.0);
+  EXPECT_NEAR(at["draft_se_N"].get<double>(), 20.0, 1e-9);  // sd 28.28 (n - 1), se = sd / sqrt 2
+  const double* drafts[] = {t1, t2};
+  for (int k = 0; k < 2; ++k) {
+    const auto& row = j["table4"][k];
+    const double mean = 0.5 * (drafts[k][0] + drafts[k][1]);
+    const double se = std::abs(drafts[k][0] - drafts[k][1]) / 2.0;
+    EXPECT_DOUBLE_EQ(row["draft_N"].get<double>(), mean);
+    EXPECT_NEAR(row["draft_se_N"].get<double>(), se, 1e-9);
+    EXPECT_EQ(row["n_seeds"], 2);
+    const std::string name = row["point"];
+    const std::regex line("\\| " + name + " \\| ([0-9]+) \\| ([0-9]+) \\| 2 \\|");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(md, m, line)) << name << "\n" << md;
+    EXPECT_EQ(std::stod(m[1]), std::round(mean));
+    EXPECT_EQ(std::stod(m[2]), std::round(se));
+  }
+  EXPECT_NE(md.find("particles.kn = 3"), std::string::npos) << "the protocol's [set] is in the report";
+  // A finished case of another scene is not taken for this one: change the protocol and the
+  // collect refuses (the cases are stale), naming what is missing.
+  {
+    std::string text = slurp(file);
+    text.replace(text.find("3.0e4\nparticles.ks"), 5, "4.0e4");
+    std::ofstream(file) << text;
+  }
+  const std::string cmd = std::string(SOILBIN_EXE) + " study " + file.string() + " --collect --out " +
+                          (root / "out").string() + " > " + (root / "stale.log").string() + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  EXPECT_FALSE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "collected cases of another scene";
+  EXPECT_NE(slurp(root / "stale.log").find("not finished"), std::string::npos) << slurp(root / "stale.log");
 }
