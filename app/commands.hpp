@@ -48,6 +48,12 @@ struct SceneOptions {
 
 int run_scene_command(const SceneOptions& options);
 
+struct KeysOptions {
+  std::string update;  // a Markdown file whose section of scene keys is written afresh (empty: print)
+};
+
+int run_keys_command(const KeysOptions& options);
+
 struct RenderOptions {
   std::string snapshot;
   std::string view = "side", field = "speed";

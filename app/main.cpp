@@ -134,6 +134,11 @@ int main(int argc, char** argv) {
   scene_cmd->add_option("--set", scene.settings, "KEY=VALUE: set a scene key (repeatable)")->allow_extra_args(false);
   scene_cmd->add_flag("--json", scene.json, "print {key: {value, origin}} as JSON");
 
+  soilbin::KeysOptions keys;
+  CLI::App* keys_cmd = app.add_subcommand("keys", "every scene key with its default, range, unit and meaning (Markdown)");
+  keys_cmd->add_option("--update", keys.update, "write the section of scene keys of this Markdown file afresh (docs/scenes.md)")
+      ->check(CLI::ExistingFile);
+
   soilbin::EstimateOptions est;
   CLI::App* est_cmd = app.add_subcommand(
       "estimate", "analytic draft of a narrow tine from c and phi (wedge and crescents, lateral flow below the critical depth)");
@@ -160,6 +165,7 @@ int main(int argc, char** argv) {
     if (sweep_cmd->parsed()) return soilbin::run_sweep_command(sweep);
     if (soil_cmd->parsed()) return soilbin::run_soiltest_command(soil);
     if (scene_cmd->parsed()) return soilbin::run_scene_command(scene);
+    if (keys_cmd->parsed()) return soilbin::run_keys_command(keys);
     if (est_cmd->parsed()) return soilbin::run_estimate_command(est);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "soilbin: %s\n", e.what());

@@ -23,7 +23,7 @@ using namespace toml_checked;
 
 namespace {
 
-Scene scene_from(const toml::value& root, const std::string& path);
+Scene scene_from(const toml::value& root, const std::string& path, Schema* schema = nullptr);
 
 }  // namespace
 
@@ -182,145 +182,179 @@ std::vector<ResolvedValue> resolved_values(const std::string& path, const std::s
 
 namespace {
 
-Scene scene_from(const toml::value& root, const std::string& path) {
+Scene scene_from(const toml::value& root, const std::string& path, Schema* schema) {
   Scene s;
   s.file = path;
-  Table top(&root, "");
-  s.name = top.text("name", path);
+  Table top(&root, "", schema);
+  s.name = top.text("name", path, {"", "a label for outputs", "the file's path"});
 
   Table bin = top.table("bin");
-  s.bed.bin.length = bin.number("length", 1.5, 1e-3, 1e3);
-  s.bed.bin.width = bin.number("width", 1.2, 1e-3, 1e3);
-  s.bed.bin.wall_height = bin.number("wall_height", 0.8, 1e-3, 1e3);
+  s.bed.bin.length = bin.number("length", 1.5, 1e-3, 1e3, {"m", "bin length along travel (x), walls at x = 0 and x = length"});
+  s.bed.bin.width = bin.number("width", 1.2, 1e-3, 1e3, {"m", "bin width (y), walls at y = -width/2 and +width/2"});
+  s.bed.bin.wall_height = bin.number("wall_height", 0.8, 1e-3, 1e3, {"m", "height of the bin's walls (recorded; the walls are planes)"});
   Table walls = bin.table("walls");
-  s.bed.bin.wall_material.kn = walls.number("kn", 1e9, 1e-6, kBig);
-  s.bed.bin.wall_material.ks = walls.number("ks", 1e9, 0.0, kBig);
-  s.bed.bin.wall_material.friction = walls.number("friction", 0.5, 0.0, 10.0);
+  s.bed.bin.wall_material.kn = walls.number("kn", 1e9, 1e-6, kBig, {"N/m", "the walls' own normal stiffness, in series with the particle's"});
+  s.bed.bin.wall_material.ks = walls.number("ks", 1e9, 0.0, kBig, {"N/m", "the walls' own shear stiffness"});
+  s.bed.bin.wall_material.friction = walls.number("friction", 0.5, 0.0, 10.0, {"", "wall friction (**assumption**: the paper gives none)"});
   walls.finish();
   bin.finish();
 
   Table bed = top.table("bed");
-  s.bed.height = bed.number("height", 0.5, 1e-3, 1e3);
-  s.bed.particles = static_cast<std::size_t>(bed.integer("particles", bed.has("porosity") ? 0 : 136612, 0, 100000000));
-  s.bed.porosity = bed.number("porosity", 0.0, 0.0, 0.99);
+  s.bed.height = bed.number("height", 0.5, 1e-3, 1e3, {"m", "bed height after trimming"});
+  s.bed.particles = static_cast<std::size_t>(bed.integer("particles", bed.has("porosity") ? 0 : 136612, 0, 100000000,
+      {"", "target particle count (give this or porosity)", "136612 (none with porosity)"}));
+  s.bed.porosity = bed.number("porosity", 0.0, 0.0, 0.99, {"", "target porosity instead of a count (0: use particles)"});
   if (bed.has("particles") && bed.has("porosity"))
     Table::fail(*bed.raw("porosity"), "give either [bed] particles or [bed] porosity, not both", "remove one");
-  s.bed.seed = static_cast<std::uint64_t>(bed.integer("seed", 1, 0, std::numeric_limits<long long>::max()));
-  s.bed.bonds = bed.boolean("bonds", true);
-  s.bed.bond_gap = bed.number("bond_gap", 0.0, 0.0, 1.0);
+  s.bed.seed = static_cast<std::uint64_t>(bed.integer("seed", 1, 0, std::numeric_limits<long long>::max(), {"", "random seed of the fill"}));
+  s.bed.bonds = bed.boolean("bonds", true, {"", "install parallel bonds after settling"});
+  s.bed.bond_gap = bed.number("bond_gap", 0.0, 0.0, 1.0, {"m", "bond the pairs whose gap is at most this"});
   Table making = bed.table("making");
-  s.bed.start_fraction = making.number("start_fraction", 0.20, 0.01, 0.30);
-  s.bed.expand_steps = static_cast<std::uint64_t>(making.integer("expand_steps", 3000, 1, 100000000));
-  s.bed.expand_ratio = making.number("expand_ratio", 1.0, 1e-9, 1.0);
-  s.bed.settle_ratio = making.number("settle_ratio", 1e-4, 1e-9, 1.0);
-  s.bed.max_settle_steps = static_cast<std::uint64_t>(making.integer("max_settle_steps", 40000, 1, 100000000));
-  s.bed.check_every = static_cast<std::uint64_t>(making.integer("check_every", 100, 1, 1000000));
+  s.bed.start_fraction = making.number("start_fraction", 0.20, 0.01, 0.30, {"", "solid fraction of the random fill before radius expansion"});
+  s.bed.expand_steps = static_cast<std::uint64_t>(making.integer("expand_steps", 3000, 1, 100000000, {"", "steps of the frictionless radius expansion"}));
+  s.bed.expand_ratio = making.number("expand_ratio", 1.0, 1e-9, 1.0,
+      {"", "relax under the lid until the solve ratio is below this (1: skip; gravity settling relaxes the pack anyway)"});
+  s.bed.settle_ratio = making.number("settle_ratio", 1e-4, 1e-9, 1.0, {"", "settle under gravity until the solve ratio is below this"});
+  s.bed.max_settle_steps = static_cast<std::uint64_t>(making.integer("max_settle_steps", 40000, 1, 100000000, {"", "step budget of each settling phase"}));
+  s.bed.check_every = static_cast<std::uint64_t>(making.integer("check_every", 100, 1, 1000000, {"", "steps between convergence checks"}));
   making.finish();
   bed.finish();
 
   Table particles = top.table("particles");
-  s.bed.diameter = particles.number("diameter", 0.02, 1e-6, 10.0);
-  s.bed.diameter_spread = particles.number("diameter_spread", 0.0, 0.0, 0.5);
-  s.bed.material.density = particles.number("density", 2760.0, 1e-3, 1e6);
-  s.bed.material.kn = particles.number("kn", 1.1e4, 1e-6, kBig);
-  s.bed.material.ks = particles.number("ks", s.bed.material.kn, 0.0, kBig);
-  s.bed.material.friction = particles.number("friction", 0.5, 0.0, 10.0);
+  s.bed.diameter = particles.number("diameter", 0.02, 1e-6, 10.0, {"m", "mean sphere diameter"});
+  s.bed.diameter_spread = particles.number("diameter_spread", 0.0, 0.0, 0.5, {"", "diameters uniform in d (1 +- spread)"});
+  s.bed.material.density = particles.number("density", 2760.0, 1e-3, 1e6, {"kg/m3", "particle density (**assumption**: 1656 / (1 - 0.4))"});
+  s.bed.material.kn = particles.number("kn", 1.1e4, 1e-6, kBig, {"N/m", "per-particle normal stiffness (contacts: the two in series)"});
+  s.bed.material.ks = particles.number("ks", s.bed.material.kn, 0.0, kBig, {"N/m", "per-particle shear stiffness", "kn"});
+  s.bed.material.friction = particles.number("friction", 0.5, 0.0, 10.0, {"", "Coulomb friction between particles"});
   particles.finish();
   if (s.bed.diameter >= std::min({s.bed.bin.length, s.bed.bin.width, s.bed.height}))
     particles.fail_at("diameter", "particle diameter does not fit in the bin",
                       "smaller than the bin's length, width and the bed height", path);
 
   Table bond = top.table("bond");
-  s.model.bond.kn = bond.number("kn", 4e5, 0.0, kBig);
-  s.model.bond.ks = bond.number("ks", 4e5, 0.0, kBig);
-  s.model.bond.normal_strength = bond.number("normal_strength", 2e4, 0.0, kBig);
-  s.model.bond.shear_strength = bond.number("shear_strength", 2e4, 0.0, kBig);
-  s.model.bond.radius_multiplier = bond.number("radius_multiplier", 1.0, 0.0, 10.0);
+  s.model.bond.kn = bond.number("kn", 4e5, 0.0, kBig, {"Pa/m", "parallel bond normal stiffness per unit area"});
+  s.model.bond.ks = bond.number("ks", 4e5, 0.0, kBig, {"Pa/m", "parallel bond shear stiffness per unit area"});
+  s.model.bond.normal_strength = bond.number("normal_strength", 2e4, 0.0, kBig, {"Pa", "parallel bond tensile strength"});
+  s.model.bond.shear_strength = bond.number("shear_strength", 2e4, 0.0, kBig, {"Pa", "parallel bond shear strength"});
+  s.model.bond.radius_multiplier = bond.number("radius_multiplier", 1.0, 0.0, 10.0, {"", "lambda: bond radius over the smaller particle's"});
   bond.finish();
 
   Table damping = top.table("damping");
-  s.model.damping.local = damping.number("local", 0.7, 0.0, 1.0);
-  s.model.damping.viscous = damping.number("viscous", 0.5, 0.0, 1.0);
+  s.model.damping.local = damping.number("local", 0.7, 0.0, 1.0, {"", "local (non-viscous) damping"});
+  s.model.damping.viscous = damping.number("viscous", 0.5, 0.0, 1.0, {"", "critical ratio of the normal and shear dashpots"});
   {
-    const std::string mass = damping.text("shear_mass", "rotational");
+    const std::string mass = damping.text("shear_mass", "rotational",
+        {"", "the shear dashpot's mass: the tangential mode's, rotation included (ours), or the reduced mass m_c (PFC's linear model); docs/physics.md"},
+        "\"rotational\", \"reduced\"");
     if (mass != "rotational" && mass != "reduced")
       Table::fail(*damping.raw("shear_mass"), "key 'damping.shear_mass' = \"" + mass + "\" is unknown",
                   "\"rotational\" (the tangential mode's mass, ours) or \"reduced\" (m_c, PFC's)");
     s.model.damping.shear_mass_with_rotation = mass == "rotational";
   }
-  s.model.damping.shear_dashpot_while_sliding = damping.boolean("shear_while_sliding", false);
+  s.model.damping.shear_dashpot_while_sliding = damping.boolean("shear_while_sliding", false,
+      {"", "keep the shear dashpot while a contact slides (PFC's default dashpot mode, \"full shear\")"});
   damping.finish();
 
   Table solver = top.table("solver");
-  s.dt_requested = solver.number("dt", 0.0, 0.0, 1.0);
-  s.bed.dt_factor = solver.number("dt_factor", 0.2, 1e-4, 1.0);
-  s.model.neighbor_skin = solver.number("skin", 0.2, 1e-3, 2.0) * s.bed.diameter;
-  s.model.reorder_every_steps = static_cast<int>(solver.integer("reorder_every_steps", 500, 0, 1000000000));
-  s.model.partial_rebuilds = solver.boolean("partial_rebuilds", true);
-  s.threads = static_cast<int>(solver.integer("threads", 0, 0, 1024));
+  s.dt_requested = solver.number("dt", 0.0, 0.0, 1.0, {"s", "time step (0: from dt_factor); above the stability limit it is refused"});
+  s.bed.dt_factor = solver.number("dt_factor", 0.2, 1e-4, 1.0, {"", "dt = factor x stability limit when dt is not given"});
+  s.model.neighbor_skin = solver.number("skin", 0.2, 1e-3, 2.0,
+      {"diameters", "Verlet skin: a speed setting only (the motion is the same to the bit for any skin)"}) * s.bed.diameter;
+  s.model.reorder_every_steps = static_cast<int>(solver.integer("reorder_every_steps", 500, 0, 1000000000,
+      {"", "spatial reordering (with a full list build) every this many steps (0: never); it changes the motion's bits, the skin does not"}));
+  s.model.partial_rebuilds = solver.boolean("partial_rebuilds", true,
+      {"", "rebuild only the list rows near particles that used up their skin; false: always full builds (same motion, slower)"});
+  s.threads = static_cast<int>(solver.integer("threads", 0, 0, 1024, {"", "OpenMP threads (0: all; results do not depend on it)"}));
   solver.finish();
 
   Table cache = top.table("cache");
-  s.cache_dir = cache.text("dir", s.cache_dir);
+  s.cache_dir = cache.text("dir", s.cache_dir, {"", "where settled beds are cached"});
   cache.finish();
 
   Table tool = top.table("tool");
   if (tool.value()) {
     ToolSpec& t = s.tool;
     t.present = true;
-    t.kind = tool.text("kind", "T1");
+    t.kind = tool.text("kind", "T1", {"", "the paper's points on the curved shank, the arc calibration subsoiler, or a user STL"},
+                       "T1, T2, T3, T4, arc, stl");
     const std::set<std::string> kinds = {"T1", "T2", "T3", "T4", "arc", "stl"};
     if (!kinds.count(t.kind))
       Table::fail(*tool.raw("kind"), "key 'tool.kind' = \"" + t.kind + "\" is not a tool", "one of T1, T2, T3, T4, arc, stl");
-    t.file = tool.text("file", "");
+    t.file = tool.text("file", "", {"", "the STL file for kind = \"stl\" (relative to the scene file)"});
     if (t.kind == "stl" && t.file.empty())
       Table::fail(*tool.value(), "[tool] kind = \"stl\" needs a file", "add file = \"path/to/tool.stl\"");
     if (!t.file.empty() && t.file[0] != '/') {
       const std::string dir = path.find('/') == std::string::npos ? "." : path.substr(0, path.rfind('/'));
       t.file = dir + "/" + t.file;
     }
-    const std::string units = tool.text("units", "m");
+    const std::string units = tool.text("units", "m", {"", "units of the STL file"}, "m, mm, cm, in");
     const std::map<std::string, double> scale = {{"m", 1.0}, {"mm", 0.001}, {"cm", 0.01}, {"in", 0.0254}};
     if (!scale.count(units)) Table::fail(*tool.raw("units"), "key 'tool.units' = \"" + units + "\" is unknown", "m, mm, cm or in");
     t.to_metres = scale.at(units);
-    t.depth = tool.number("depth", t.kind == "arc" ? 0.30 : 0.35, 0.0, 1e3);
+    t.depth = tool.number("depth", t.kind == "arc" ? 0.30 : 0.35, 0.0, 1e3,
+                          {"m", "depth of the tool's lowest point below the bed surface (less than the bed height)", "0.35 (arc: 0.30)"});
     if (t.depth >= s.bed.height)
       tool.fail_at("depth", "the tool is deeper than the bed", "[bed] height is " + std::to_string(s.bed.height) + " m",
                    path);
-    t.speed = tool.number("speed", 0.8, 1e-6, 100.0);
-    t.lateral = tool.number("lateral", 0.0, -1e3, 1e3);
-    t.start_gap = tool.number("start_gap", 0.05, 0.0, 10.0);
-    t.kn = tool.number("kn", 1e9, 1e-6, kBig);
-    t.ks = tool.number("ks", t.kn, 0.0, kBig);
-    t.friction = tool.number("friction", 0.5, 0.0, 10.0);
+    t.speed = tool.number("speed", 0.8, 1e-6, 100.0, {"m/s", "travel speed along +x"});
+    t.lateral = tool.number("lateral", 0.0, -1e3, 1e3, {"m", "y of the tool's centre (inside the bin)"});
+    t.start_gap = tool.number("start_gap", 0.05, 0.0, 10.0, {"m", "gap between the tool's front and the bed at the start"});
+    t.kn = tool.number("kn", 1e9, 1e-6, kBig, {"N/m", "the tool's own normal stiffness (steel)"});
+    t.ks = tool.number("ks", t.kn, 0.0, kBig, {"N/m", "the tool's own shear stiffness", "kn"});
+    t.friction = tool.number("friction", 0.5, 0.0, 10.0, {"", "soil-tool friction (**assumption**: not given by the paper)"});
     Table shape = tool.table("shape");
     SubsoilerParams& p = t.shape;
-    auto length = [&](const char* key, double& v) { v = shape.number(key, v, 1e-4, 10.0); };
-    auto angle = [&](const char* key, double& v) { v = shape.number(key, v, 0.1, 89.9); };
-    angle("alpha", p.alpha); angle("beta", p.beta); angle("delta", p.delta); angle("mu", p.mu);
-    angle("phi", p.phi); angle("epsilon", p.epsilon); angle("arc_lift", p.arc_lift);
-    p.gamma = shape.number("gamma", p.gamma, 1.0, 90.0);
-    length("w", p.w); length("D1", p.D1); length("D2", p.D2); length("H1", p.H1); length("L1", p.L1);
-    length("L2", p.L2); length("L3", p.L3); length("H2", p.H2); length("H3", p.H3); length("L4", p.L4);
-    length("s", p.s); length("M1", p.M1); length("M2", p.M2); length("N", p.N);
-    length("point_thickness", p.point_thickness); length("wing_thickness", p.wing_thickness);
-    length("mount_thickness", p.mount_thickness); length("arc_radius", p.arc_radius);
-    length("arc_straight", p.arc_straight); length("arc_tip_length", p.arc_tip_length);
-    length("arc_tip_width", p.arc_tip_width); length("arc_tip_thickness", p.arc_tip_thickness);
-    p.arc_segments = static_cast<int>(shape.integer("arc_segments", p.arc_segments, 2, 1000));
+    auto length = [&](const char* key, double& v, const char* meaning) { v = shape.number(key, v, 1e-4, 10.0, {"m", meaning}); };
+    auto angle = [&](const char* key, double& v, const char* meaning) { v = shape.number(key, v, 0.1, 89.9, {"deg", meaning}); };
+    angle("alpha", p.alpha, "Table 1: T1's wing sweep angle in plan, from the travel direction");
+    angle("beta", p.beta, "Table 1: T1's wing lift angle");
+    p.gamma = shape.number("gamma", p.gamma, 1.0, 90.0, {"deg", "Table 1: the shank's mounting angle from the horizontal (its straight upper part)"});
+    length("w", p.w, "Table 1: width of every point");
+    length("D1", p.D1, "Table 1: T1's wing span at the wings' leading edge");
+    length("D2", p.D2, "Table 1: T1's overall wing span");
+    length("H1", p.H1, "Table 1: T1's wing height");
+    length("L1", p.L1, "Table 1: T1/T2 body length");
+    angle("delta", p.delta, "Table 1: lift (rake) angle of the points to the horizontal");
+    angle("mu", p.mu, "Table 1: T1/T2 nose included angle in plan");
+    length("L2", p.L2, "Table 1: T4's exposed chisel length (short edge)");
+    length("L3", p.L3, "Table 1: T3's exposed chisel length (long edge)");
+    length("H2", p.H2, "Table 1: T3's chisel thickness");
+    angle("phi", p.phi, "Table 1: T3's bevel angle");
+    angle("epsilon", p.epsilon, "Table 1: T4's bevel angle");
+    length("H3", p.H3, "Table 1: T4's chisel thickness");
+    length("L4", p.L4, "Table 1: overall length of the chisel points' mounting body");
+    length("s", p.s, "Table 1: shank thickness (lateral)");
+    length("M1", p.M1, "Table 1: shank length along its centre line");
+    length("M2", p.M2, "Table 1: length of the shank's straight upper part");
+    length("N", p.N, "Table 1: shank chord (fore-aft)");
+    length("point_thickness", p.point_thickness, "**assumption**: T1/T2 body plate thickness");
+    length("wing_thickness", p.wing_thickness, "**assumption**: T1's wing thickness");
+    length("mount_thickness", p.mount_thickness, "**assumption**: T3/T4 mounting body above the chisel");
+    length("arc_radius", p.arc_radius, "**assumption**: the calibration subsoiler's arc radius");
+    angle("arc_lift", p.arc_lift, "**assumption**: the calibration subsoiler's chisel tip lift");
+    length("arc_straight", p.arc_straight, "**assumption**: the calibration subsoiler's straight vertical part");
+    length("arc_tip_length", p.arc_tip_length, "**assumption**: the calibration subsoiler's chisel tip length");
+    length("arc_tip_width", p.arc_tip_width, "**assumption**: the calibration subsoiler's chisel tip width");
+    length("arc_tip_thickness", p.arc_tip_thickness, "**assumption**: the calibration subsoiler's chisel tip thickness");
+    p.arc_segments = static_cast<int>(shape.integer("arc_segments", p.arc_segments, 2, 1000, {"", "facets along each curved part"}));
     shape.finish();
     tool.finish();
   }
 
   Table run = top.table("run");
-  s.run.record_every = static_cast<int>(run.integer("record_every", 10, 1, 1000000));
-  s.run.end_at = run.number("end_at", s.bed.bin.length, 0.0, 1e3);
-  s.run.vtk_every = run.number("vtk_every", 0.25, 0.0, 1e3);
-  s.run.checkpoint_minutes = run.number("checkpoint_minutes", 10.0, 0.0, 1e6);
-  s.run.checkpoint_every = static_cast<int>(run.integer("checkpoint_every", 0, 0, 1000000000));
-  s.run.dt_factor = run.number("dt_factor", s.bed.dt_factor, 1e-4, 1.0);
-  s.run.stable_from = run.number("stable_from", std::min(0.7, 0.7 / 1.5 * s.bed.bin.length), -1e3, 1e3);
-  s.run.stable_to = run.number("stable_to", std::min(1.4, 1.4 / 1.5 * s.bed.bin.length), -1e3, 1e3);
+  s.run.record_every = static_cast<int>(run.integer("record_every", 10, 1, 1000000, {"", "steps between rows of force.csv"}));
+  s.run.end_at = run.number("end_at", s.bed.bin.length, 0.0, 1e3, {"m", "tip position where the pass ends", "the bin's length"});
+  s.run.vtk_every = run.number("vtk_every", 0.25, 0.0, 1e3, {"m", "travel between VTK frames (particles and tool; 0: none)"});
+  s.run.checkpoint_minutes = run.number("checkpoint_minutes", 10.0, 0.0, 1e6, {"min", "wall-clock minutes between checkpoints of a pass (0: none)"});
+  s.run.checkpoint_every = static_cast<int>(run.integer("checkpoint_every", 0, 0, 1000000000, {"", "also a checkpoint every this many steps (0: none)"}));
+  s.run.dt_factor = run.number("dt_factor", s.bed.dt_factor, 1e-4, 1.0,
+      {"", "the pass's time step as a fraction of the stability estimate (the bed settles with [solver] dt_factor; [solver] dt overrides both)",
+       "[solver] dt_factor"});
+  s.run.stable_from = run.number("stable_from", std::min(0.7, 0.7 / 1.5 * s.bed.bin.length), -1e3, 1e3,
+      {"m", "start of the travel window (tip position) of the draft mean", "0.7 (x length / 1.5 in shorter bins)"});
+  s.run.stable_to = run.number("stable_to", std::min(1.4, 1.4 / 1.5 * s.bed.bin.length), -1e3, 1e3,
+      {"m", "end of the travel window of the draft mean", "1.4 (x length / 1.5 in shorter bins)"});
   if (s.run.stable_to <= s.run.stable_from) {
     const toml::value* at = run.raw("stable_to") ? run.raw("stable_to") : run.raw("stable_from");
     if (at) Table::fail(*at, "[run] stable_to must be larger than stable_from", "the window of travel for the draft");
@@ -330,25 +364,35 @@ Scene scene_from(const toml::value& root, const std::string& path) {
 
   Table figures = top.table("figures");
   FigureSpec& f = s.figures;
-  if (figures.has("snapshots")) {
-    f.snapshots = figures.numbers("snapshots");
-    for (double x : f.snapshots)
+  {
+    const bool given = figures.has("snapshots");
+    const std::vector<double> tips = figures.numbers("snapshots",
+        {"m", "tip positions of the snapshots ([] for none)", "[bin length / 2]"});
+    for (double x : tips)
       if (!std::isfinite(x) || x < -1e3 || x > 1e3)
         Table::fail(*figures.raw("snapshots"), "[figures] snapshots must be tip positions in metres", "e.g. [0.75]");
-  } else {
-    f.snapshots = {0.5 * s.bed.bin.length};
+    f.snapshots = given ? tips : std::vector<double>{0.5 * s.bed.bin.length};
   }
-  if (figures.has("images")) {
-    f.images = figures.texts("images");
+  {
+    const bool given = figures.has("images");
+    const std::vector<std::string> images = figures.texts("images",
+        {"", "the images drawn at each snapshot, view:field (views side, front, 3d; fields speed, displacement, force)",
+         [&] {
+           std::string list;
+           for (const std::string& i : f.images) list += (list.empty() ? "" : ", ") + ("\"" + i + "\"");
+           return "[" + list + "]";
+         }(), true});
     const std::set<std::string> views = {"side", "front", "3d"}, fields = {"speed", "displacement", "force"};
-    for (const std::string& image : f.images) {
+    for (const std::string& image : images) {
       const auto colon = image.find(':');
       if (colon == std::string::npos || !views.count(image.substr(0, colon)) || !fields.count(image.substr(colon + 1)))
         Table::fail(*figures.raw("images"), "[figures] images: \"" + image + "\" is not view:field",
                     "views side, front, 3d; fields speed, displacement, force (e.g. \"side:speed\")");
     }
+    if (given) f.images = images;
   }
-  const std::vector<double> size = figures.numbers("size");
+  const std::vector<double> size = figures.numbers("size", {"px", "[width, height] of the images, 400..8192 x 240..8192",
+                                                     "[" + std::to_string(f.width) + ", " + std::to_string(f.height) + "]", true});
   if (!size.empty()) {
     if (size.size() != 2 || size[0] < 400 || size[1] < 240 || size[0] > 8192 || size[1] > 8192 ||
         size[0] != std::floor(size[0]) || size[1] != std::floor(size[1]))
@@ -356,12 +400,15 @@ Scene scene_from(const toml::value& root, const std::string& path) {
     f.width = static_cast<int>(size[0]);
     f.height = static_cast<int>(size[1]);
   }
-  f.slab = figures.number("slab", s.bed.diameter, 1e-4, 10.0);
-  f.behind = figures.number("behind", 0.05, -10.0, 10.0);
-  f.speed_threshold = figures.number("speed_threshold", 0.05, 0.0, 10.0);
-  f.displacement_threshold = figures.number("displacement_threshold", 0.5, 0.0, 100.0);
-  f.alpha = figures.number("alpha", 1.5, 0.5, 100.0);
-  const std::vector<double> camera = figures.numbers("camera");
+  f.slab = figures.number("slab", s.bed.diameter, 1e-4, 10.0, {"m", "thickness of the slices", "one particle diameter"});
+  f.behind = figures.number("behind", 0.05, -10.0, 10.0, {"m", "the front slice lies this far behind the tip"});
+  f.speed_threshold = figures.number("speed_threshold", 0.05, 0.0, 10.0, {"", "disturbed: faster than this fraction of the tool's speed"});
+  f.displacement_threshold = figures.number("displacement_threshold", 0.5, 0.0, 100.0,
+      {"diameters", "disturbed (second measure): moved more than this since the start"});
+  f.alpha = figures.number("alpha", 1.5, 0.5, 100.0, {"diameters", "alpha radius of the disturbed region's outline"});
+  const std::vector<double> camera = figures.numbers("camera",
+      {"", "the 3d view: azimuth (deg, 0 looks along +y), elevation (deg, -90..90), zoom (> 0)",
+       "[" + short_number(f.azimuth) + ", " + short_number(f.elevation) + ", " + short_number(f.zoom) + "]", true});
   if (!camera.empty()) {
     if (camera.size() != 3 || !(camera[2] > 0) || std::abs(camera[1]) >= 90)
       Table::fail(*figures.raw("camera"), "[figures] camera must be [azimuth, elevation, zoom]",
@@ -370,7 +417,7 @@ Scene scene_from(const toml::value& root, const std::string& path) {
     f.elevation = camera[1];
     f.zoom = camera[2];
   }
-  f.bonds = figures.boolean("bonds", false);
+  f.bonds = figures.boolean("bonds", false, {"", "force images: intact bonds drawn as thin grey lines beneath the network"});
   figures.finish();
 
   top.finish();
@@ -380,5 +427,49 @@ Scene scene_from(const toml::value& root, const std::string& path) {
 
 }  // namespace
 
-}  // namespace soilbin
+std::vector<SceneKey> scene_keys() {
+  Schema schema;
+  toml::value root = toml::table{};
+  root.as_table()["tool"] = toml::table{};  // so that the [tool] keys are read too
+  scene_from(root, "the scene file", &schema);
+  std::vector<SceneKey> out;
+  for (const SchemaEntry& e : schema.entries)
+    out.push_back({e.path, e.type, e.default_value, e.range, e.unit, e.meaning, e.constant_default});
+  return out;
+}
 
+std::string scene_keys_markdown() {
+  std::string out;
+  std::string group = "-";
+  auto cell = [](const std::string& text) {  // a table cell: no pipes
+    std::string c;
+    for (char ch : text) c += ch == '|' ? std::string("\\|") : std::string(1, ch);
+    return c;
+  };
+  for (const SceneKey& e : scene_keys()) {
+    const std::size_t dot = e.path.rfind('.');
+    const std::string table = dot == std::string::npos ? "" : e.path.substr(0, dot);
+    const std::string key = dot == std::string::npos ? e.path : e.path.substr(dot + 1);
+    if (table != group) {
+      group = table;
+      out += std::string(out.empty() ? "" : "\n") + (table.empty() ? "Top level" : "`[" + table + "]`") +
+             "\n\n| key | default | range | unit | meaning |\n|---|---|---|---|---|\n";
+    }
+    out += "| `" + key + "` | " + cell(e.default_value.empty() ? "none" : e.default_value) + " | " + cell(e.range) + " | " +
+           cell(e.unit) + " | " + cell(e.meaning) + " |\n";
+  }
+  return out;
+}
+
+const char* const kSceneKeysBegin = "<!-- scene keys: written by `soilbin keys --update docs/scenes.md` from the reader; do not edit by hand -->";
+const char* const kSceneKeysEnd = "<!-- end of scene keys -->";
+
+std::string with_scene_keys(const std::string& doc, const std::string& name) {
+  const std::size_t a = doc.find(kSceneKeysBegin), b = doc.find(kSceneKeysEnd);
+  if (a == std::string::npos || b == std::string::npos || b < a)
+    throw std::runtime_error(name + ": no section of scene keys (the lines " + std::string(kSceneKeysBegin) + " and " +
+                             kSceneKeysEnd + ")");
+  return doc.substr(0, a) + kSceneKeysBegin + "\n\n" + scene_keys_markdown() + "\n" + doc.substr(b);
+}
+
+}  // namespace soilbin

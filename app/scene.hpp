@@ -99,6 +99,21 @@ std::vector<ResolvedValue> resolved_values(const std::string& path, const std::s
 // to the same double, strings quoted.
 std::string toml_number(double value);
 
+// Every scene key as its reader describes it, in the order it reads them: the one description
+// of a key, from which the docs and `soilbin scene`'s defaults are written.
+struct SceneKey {
+  std::string path, type, default_value, range, unit, meaning;
+  bool constant_default = true;  // false: default_value is words ("kn"), the default depends on other keys
+};
+std::vector<SceneKey> scene_keys();
+
+// The keys as Markdown, one table per TOML table: the reference in docs/scenes.md.
+std::string scene_keys_markdown();
+
+// `doc` (a Markdown file's text, `name` for messages) with its section of scene keys, between
+// its marker lines, written afresh from scene_keys_markdown(); throws if the markers are missing.
+std::string with_scene_keys(const std::string& doc, const std::string& name);
+
 // A study (docs/paper.md): calibrate one parameter on one tool against a measured draft,
 // then predict the draft of other tools with the chosen value.
 struct StudyPoint {

@@ -4,9 +4,11 @@
 // and study readers.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -17,18 +19,60 @@
 
 namespace soilbin::toml_checked {
 
+// One key's description beside its reader: its unit, one line of meaning, and the default in
+// words where it is not a constant ("kn", "bin length / 2"). The reader's own default, type
+// and range make up the rest; docs/scenes.md is written from these (`soilbin keys`).
+struct Doc {
+  std::string unit, meaning;
+  std::optional<std::string> default_text;
+  bool default_is_literal = false;  // default_text is the TOML of a constant (an array), not words
+};
+
+// What a reader read, key by key, in order: filled when a Table is given one.
+struct SchemaEntry {
+  std::string path, type, default_value, range, unit, meaning;
+  bool constant_default = true;  // false: the default in words (it depends on other keys)
+};
+struct Schema {
+  std::vector<SchemaEntry> entries;
+  void add(SchemaEntry e) {
+    for (const SchemaEntry& x : entries)
+      if (x.path == e.path) return;
+    entries.push_back(std::move(e));
+  }
+};
+
+// A number as a reader writes it: 1e9, 0.05, 136612.
+inline std::string short_number(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  std::string out = b;
+  const std::size_t e = out.find("e+");
+  if (e != std::string::npos) out.erase(e + 1, out[e + 2] == '0' ? 2 : 1);
+  const std::size_t m = out.find("e-0");
+  if (m != std::string::npos) out.erase(m + 2, 1);
+  return out;
+}
+
+inline std::string range_text(double lo, double hi) {
+  if (hi >= std::numeric_limits<double>::max() || hi >= static_cast<double>(std::numeric_limits<long long>::max()))
+    return lo > 0 && lo <= 1e-6 ? "> 0" : ">= " + short_number(lo);
+  return short_number(lo) + ".." + short_number(hi);
+}
+
 
 // A view of one TOML table that remembers which keys were read, so that anything left
 // over can be reported as unknown.
 class Table {
  public:
-  Table(const toml::value* v, std::string name) : v_(v), name_(std::move(name)) {
+  Table(const toml::value* v, std::string name, Schema* schema = nullptr) : v_(v), name_(std::move(name)), schema_(schema) {
     if (v_ && !v_->is_table()) fail(*v_, "[" + name_ + "] must be a table", "expected a table here");
   }
 
   bool has(const std::string& key) const { return v_ && v_->as_table().count(key) != 0; }
 
-  double number(const std::string& key, double fallback, double lo, double hi) {
+  double number(const std::string& key, double fallback, double lo, double hi, Doc doc = {}) {
+    describe(key, "number", doc, short_number(fallback), range_text(lo, hi));
     const toml::value* x = take(key);
     if (!x) return fallback;
     double value;
@@ -45,7 +89,10 @@ class Table {
     return value;
   }
 
-  long long integer(const std::string& key, long long fallback, long long lo, long long hi) {
+  long long integer(const std::string& key, long long fallback, long long lo, long long hi, Doc doc = {}) {
+    describe(key, "integer", doc, std::to_string(fallback),
+             hi == std::numeric_limits<long long>::max() ? ">= " + std::to_string(lo)
+                                                          : std::to_string(lo) + ".." + std::to_string(hi));
     const toml::value* x = take(key);
     if (!x) return fallback;
     if (!x->is_integer()) fail(*x, "key '" + where(key) + "' must be an integer", "found " + type_name(*x));
@@ -56,14 +103,17 @@ class Table {
     return value;
   }
 
-  bool boolean(const std::string& key, bool fallback) {
+  bool boolean(const std::string& key, bool fallback, Doc doc = {}) {
+    describe(key, "boolean", doc, fallback ? "true" : "false", "");
     const toml::value* x = take(key);
     if (!x) return fallback;
     if (!x->is_boolean()) fail(*x, "key '" + where(key) + "' must be true or false", "found " + type_name(*x));
     return x->as_boolean();
   }
 
-  std::string text(const std::string& key, const std::string& fallback) {
+  // `choices` (e.g. "T1, T2, arc") is what the docs list as the range; the caller checks them.
+  std::string text(const std::string& key, const std::string& fallback, Doc doc = {}, const char* choices = "") {
+    describe(key, "string", doc, fallback.empty() ? "" : "\"" + fallback + "\"", choices);
     const toml::value* x = take(key);
     if (!x) return fallback;
     if (!x->is_string()) fail(*x, "key '" + where(key) + "' must be a string", "found " + type_name(*x));
@@ -72,10 +122,11 @@ class Table {
 
   Table table(const std::string& key) {
     const toml::value* x = take(key);
-    return Table(x, name_.empty() ? key : name_ + "." + key);
+    return Table(x, name_.empty() ? key : name_ + "." + key, schema_);
   }
 
-  std::vector<double> numbers(const std::string& key) {
+  std::vector<double> numbers(const std::string& key, Doc doc = {}) {
+    describe(key, "array of numbers", doc, "", "");
     std::vector<double> out;
     const toml::value* x = take(key);
     if (!x) return out;
@@ -103,7 +154,8 @@ class Table {
     return out;
   }
 
-  std::vector<std::string> texts(const std::string& key) {
+  std::vector<std::string> texts(const std::string& key, Doc doc = {}) {
+    describe(key, "array of strings", doc, "", "");
     std::vector<std::string> out;
     const toml::value* x = take(key);
     if (!x) return out;
@@ -154,6 +206,13 @@ class Table {
   }
 
  private:
+  void describe(const std::string& key, const char* type, const Doc& doc, const std::string& fallback,
+                const std::string& range) {
+    if (!schema_) return;
+    schema_->add({where(key), type, doc.default_text ? *doc.default_text : fallback, range, doc.unit, doc.meaning,
+                  !doc.default_text || doc.default_is_literal});
+  }
+
   const toml::value* take(const std::string& key) {
     used_.insert(key);
     if (!v_) return nullptr;
@@ -170,6 +229,7 @@ class Table {
 
   const toml::value* v_;
   std::string name_;
+  Schema* schema_ = nullptr;
   std::set<std::string> used_;
 };
 
