@@ -189,60 +189,60 @@ Scene scene_from(const toml::value& root, const std::string& path, Schema* schem
   s.name = top.text("name", path, {"", "a label for outputs", "the file's path"});
 
   Table bin = top.table("bin");
-  s.bed.bin.length = bin.number("length", 1.5, 1e-3, 1e3, {"m", "bin length along travel (x), walls at x = 0 and x = length"});
-  s.bed.bin.width = bin.number("width", 1.2, 1e-3, 1e3, {"m", "bin width (y), walls at y = -width/2 and +width/2"});
-  s.bed.bin.wall_height = bin.number("wall_height", 0.8, 1e-3, 1e3, {"m", "height of the bin's walls (recorded; the walls are planes)"});
+  s.bed.bin.length = bin.number("length", s.bed.bin.length, 1e-3, 1e3, {"m", "bin length along travel (x), walls at x = 0 and x = length"});
+  s.bed.bin.width = bin.number("width", s.bed.bin.width, 1e-3, 1e3, {"m", "bin width (y), walls at y = -width/2 and +width/2"});
+  s.bed.bin.wall_height = bin.number("wall_height", s.bed.bin.wall_height, 1e-3, 1e3, {"m", "height of the bin's walls (recorded; the walls are planes)"});
   Table walls = bin.table("walls");
-  s.bed.bin.wall_material.kn = walls.number("kn", 1e9, 1e-6, kBig, {"N/m", "the walls' own normal stiffness, in series with the particle's"});
-  s.bed.bin.wall_material.ks = walls.number("ks", 1e9, 0.0, kBig, {"N/m", "the walls' own shear stiffness"});
-  s.bed.bin.wall_material.friction = walls.number("friction", 0.5, 0.0, 10.0, {"", "wall friction (**assumption**: the paper gives none)"});
+  s.bed.bin.wall_material.kn = walls.number("kn", s.bed.bin.wall_material.kn, 1e-6, kBig, {"N/m", "the walls' own normal stiffness, in series with the particle's"});
+  s.bed.bin.wall_material.ks = walls.number("ks", s.bed.bin.wall_material.ks, 0.0, kBig, {"N/m", "the walls' own shear stiffness"});
+  s.bed.bin.wall_material.friction = walls.number("friction", s.bed.bin.wall_material.friction, 0.0, 10.0, {"", "wall friction (**assumption**: the paper gives none)"});
   walls.finish();
   bin.finish();
 
   Table bed = top.table("bed");
-  s.bed.height = bed.number("height", 0.5, 1e-3, 1e3, {"m", "bed height after trimming"});
+  s.bed.height = bed.number("height", s.bed.height, 1e-3, 1e3, {"m", "bed height after trimming"});
   s.bed.particles = static_cast<std::size_t>(bed.integer("particles", bed.has("porosity") ? 0 : 136612, 0, 100000000,
       {"", "target particle count (give this or porosity)", "136612 (none with porosity)"}));
-  s.bed.porosity = bed.number("porosity", 0.0, 0.0, 0.99, {"", "target porosity instead of a count (0: use particles)"});
+  s.bed.porosity = bed.number("porosity", s.bed.porosity, 0.0, 0.99, {"", "target porosity instead of a count (0: use particles)"});
   if (bed.has("particles") && bed.has("porosity"))
     Table::fail(*bed.raw("porosity"), "give either [bed] particles or [bed] porosity, not both", "remove one");
-  s.bed.seed = static_cast<std::uint64_t>(bed.integer("seed", 1, 0, std::numeric_limits<long long>::max(), {"", "random seed of the fill"}));
-  s.bed.bonds = bed.boolean("bonds", true, {"", "install parallel bonds after settling"});
-  s.bed.bond_gap = bed.number("bond_gap", 0.0, 0.0, 1.0, {"m", "bond the pairs whose gap is at most this"});
+  s.bed.seed = static_cast<std::uint64_t>(bed.integer("seed", s.bed.seed, 0, std::numeric_limits<long long>::max(), {"", "random seed of the fill"}));
+  s.bed.bonds = bed.boolean("bonds", s.bed.bonds, {"", "install parallel bonds after settling"});
+  s.bed.bond_gap = bed.number("bond_gap", s.bed.bond_gap, 0.0, 1.0, {"m", "bond the pairs whose gap is at most this"});
   Table making = bed.table("making");
-  s.bed.start_fraction = making.number("start_fraction", 0.20, 0.01, 0.30, {"", "solid fraction of the random fill before radius expansion"});
-  s.bed.expand_steps = static_cast<std::uint64_t>(making.integer("expand_steps", 3000, 1, 100000000, {"", "steps of the frictionless radius expansion"}));
-  s.bed.expand_ratio = making.number("expand_ratio", 1.0, 1e-9, 1.0,
+  s.bed.start_fraction = making.number("start_fraction", s.bed.start_fraction, 0.01, 0.30, {"", "solid fraction of the random fill before radius expansion"});
+  s.bed.expand_steps = static_cast<std::uint64_t>(making.integer("expand_steps", s.bed.expand_steps, 1, 100000000, {"", "steps of the frictionless radius expansion"}));
+  s.bed.expand_ratio = making.number("expand_ratio", s.bed.expand_ratio, 1e-9, 1.0,
       {"", "relax under the lid until the solve ratio is below this (1: skip; gravity settling relaxes the pack anyway)"});
-  s.bed.settle_ratio = making.number("settle_ratio", 1e-4, 1e-9, 1.0, {"", "settle under gravity until the solve ratio is below this"});
-  s.bed.max_settle_steps = static_cast<std::uint64_t>(making.integer("max_settle_steps", 40000, 1, 100000000, {"", "step budget of each settling phase"}));
-  s.bed.check_every = static_cast<std::uint64_t>(making.integer("check_every", 100, 1, 1000000, {"", "steps between convergence checks"}));
+  s.bed.settle_ratio = making.number("settle_ratio", s.bed.settle_ratio, 1e-9, 1.0, {"", "settle under gravity until the solve ratio is below this"});
+  s.bed.max_settle_steps = static_cast<std::uint64_t>(making.integer("max_settle_steps", s.bed.max_settle_steps, 1, 100000000, {"", "step budget of each settling phase"}));
+  s.bed.check_every = static_cast<std::uint64_t>(making.integer("check_every", s.bed.check_every, 1, 1000000, {"", "steps between convergence checks"}));
   making.finish();
   bed.finish();
 
   Table particles = top.table("particles");
-  s.bed.diameter = particles.number("diameter", 0.02, 1e-6, 10.0, {"m", "mean sphere diameter"});
-  s.bed.diameter_spread = particles.number("diameter_spread", 0.0, 0.0, 0.5, {"", "diameters uniform in d (1 +- spread)"});
-  s.bed.material.density = particles.number("density", 2760.0, 1e-3, 1e6, {"kg/m3", "particle density (**assumption**: 1656 / (1 - 0.4))"});
-  s.bed.material.kn = particles.number("kn", 1.1e4, 1e-6, kBig, {"N/m", "per-particle normal stiffness (contacts: the two in series)"});
+  s.bed.diameter = particles.number("diameter", s.bed.diameter, 1e-6, 10.0, {"m", "mean sphere diameter"});
+  s.bed.diameter_spread = particles.number("diameter_spread", s.bed.diameter_spread, 0.0, 0.5, {"", "diameters uniform in d (1 +- spread)"});
+  s.bed.material.density = particles.number("density", s.bed.material.density, 1e-3, 1e6, {"kg/m3", "particle density (**assumption**: 1656 / (1 - 0.4))"});
+  s.bed.material.kn = particles.number("kn", s.bed.material.kn, 1e-6, kBig, {"N/m", "per-particle normal stiffness (contacts: the two in series)"});
   s.bed.material.ks = particles.number("ks", s.bed.material.kn, 0.0, kBig, {"N/m", "per-particle shear stiffness", "kn"});
-  s.bed.material.friction = particles.number("friction", 0.5, 0.0, 10.0, {"", "Coulomb friction between particles"});
+  s.bed.material.friction = particles.number("friction", s.bed.material.friction, 0.0, 10.0, {"", "Coulomb friction between particles"});
   particles.finish();
   if (s.bed.diameter >= std::min({s.bed.bin.length, s.bed.bin.width, s.bed.height}))
     particles.fail_at("diameter", "particle diameter does not fit in the bin",
                       "smaller than the bin's length, width and the bed height", path);
 
   Table bond = top.table("bond");
-  s.model.bond.kn = bond.number("kn", 4e5, 0.0, kBig, {"Pa/m", "parallel bond normal stiffness per unit area"});
-  s.model.bond.ks = bond.number("ks", 4e5, 0.0, kBig, {"Pa/m", "parallel bond shear stiffness per unit area"});
-  s.model.bond.normal_strength = bond.number("normal_strength", 2e4, 0.0, kBig, {"Pa", "parallel bond tensile strength"});
-  s.model.bond.shear_strength = bond.number("shear_strength", 2e4, 0.0, kBig, {"Pa", "parallel bond shear strength"});
-  s.model.bond.radius_multiplier = bond.number("radius_multiplier", 1.0, 0.0, 10.0, {"", "lambda: bond radius over the smaller particle's"});
+  s.model.bond.kn = bond.number("kn", s.model.bond.kn, 0.0, kBig, {"Pa/m", "parallel bond normal stiffness per unit area"});
+  s.model.bond.ks = bond.number("ks", s.model.bond.ks, 0.0, kBig, {"Pa/m", "parallel bond shear stiffness per unit area"});
+  s.model.bond.normal_strength = bond.number("normal_strength", s.model.bond.normal_strength, 0.0, kBig, {"Pa", "parallel bond tensile strength"});
+  s.model.bond.shear_strength = bond.number("shear_strength", s.model.bond.shear_strength, 0.0, kBig, {"Pa", "parallel bond shear strength"});
+  s.model.bond.radius_multiplier = bond.number("radius_multiplier", s.model.bond.radius_multiplier, 0.0, 10.0, {"", "lambda: bond radius over the smaller particle's"});
   bond.finish();
 
   Table damping = top.table("damping");
-  s.model.damping.local = damping.number("local", 0.7, 0.0, 1.0, {"", "local (non-viscous) damping"});
-  s.model.damping.viscous = damping.number("viscous", 0.5, 0.0, 1.0, {"", "critical ratio of the normal and shear dashpots"});
+  s.model.damping.local = damping.number("local", s.model.damping.local, 0.0, 1.0, {"", "local (non-viscous) damping"});
+  s.model.damping.viscous = damping.number("viscous", s.model.damping.viscous, 0.0, 1.0, {"", "critical ratio of the normal and shear dashpots"});
   {
     const std::string mass = damping.text("shear_mass", "rotational",
         {"", "the shear dashpot's mass: the tangential mode's, rotation included (ours), or the reduced mass m_c (PFC's linear model); docs/physics.md"},
@@ -252,20 +252,20 @@ Scene scene_from(const toml::value& root, const std::string& path, Schema* schem
                   "\"rotational\" (the tangential mode's mass, ours) or \"reduced\" (m_c, PFC's)");
     s.model.damping.shear_mass_with_rotation = mass == "rotational";
   }
-  s.model.damping.shear_dashpot_while_sliding = damping.boolean("shear_while_sliding", false,
+  s.model.damping.shear_dashpot_while_sliding = damping.boolean("shear_while_sliding", s.model.damping.shear_dashpot_while_sliding,
       {"", "keep the shear dashpot while a contact slides (PFC's default dashpot mode, \"full shear\")"});
   damping.finish();
 
   Table solver = top.table("solver");
-  s.dt_requested = solver.number("dt", 0.0, 0.0, 1.0, {"s", "time step (0: from dt_factor); above the stability limit it is refused"});
-  s.bed.dt_factor = solver.number("dt_factor", 0.2, 1e-4, 1.0, {"", "dt = factor x stability limit when dt is not given"});
+  s.dt_requested = solver.number("dt", s.dt_requested, 0.0, 1.0, {"s", "time step (0: from dt_factor); above the stability limit it is refused"});
+  s.bed.dt_factor = solver.number("dt_factor", s.bed.dt_factor, 1e-4, 1.0, {"", "dt = factor x stability limit when dt is not given"});
   s.model.neighbor_skin = solver.number("skin", 0.2, 1e-3, 2.0,
       {"diameters", "Verlet skin: a speed setting only (the motion is the same to the bit for any skin)"}) * s.bed.diameter;
-  s.model.reorder_every_steps = static_cast<int>(solver.integer("reorder_every_steps", 500, 0, 1000000000,
+  s.model.reorder_every_steps = static_cast<int>(solver.integer("reorder_every_steps", s.model.reorder_every_steps, 0, 1000000000,
       {"", "spatial reordering (with a full list build) every this many steps (0: never); it changes the motion's bits, the skin does not"}));
-  s.model.partial_rebuilds = solver.boolean("partial_rebuilds", true,
+  s.model.partial_rebuilds = solver.boolean("partial_rebuilds", s.model.partial_rebuilds,
       {"", "rebuild only the list rows near particles that used up their skin; false: always full builds (same motion, slower)"});
-  s.threads = static_cast<int>(solver.integer("threads", 0, 0, 1024, {"", "OpenMP threads (0: all; results do not depend on it)"}));
+  s.threads = static_cast<int>(solver.integer("threads", s.threads, 0, 1024, {"", "OpenMP threads (0: all; results do not depend on it)"}));
   solver.finish();
 
   Table cache = top.table("cache");
@@ -297,12 +297,12 @@ Scene scene_from(const toml::value& root, const std::string& path, Schema* schem
     if (t.depth >= s.bed.height)
       tool.fail_at("depth", "the tool is deeper than the bed", "[bed] height is " + std::to_string(s.bed.height) + " m",
                    path);
-    t.speed = tool.number("speed", 0.8, 1e-6, 100.0, {"m/s", "travel speed along +x"});
-    t.lateral = tool.number("lateral", 0.0, -1e3, 1e3, {"m", "y of the tool's centre (inside the bin)"});
-    t.start_gap = tool.number("start_gap", 0.05, 0.0, 10.0, {"m", "gap between the tool's front and the bed at the start"});
-    t.kn = tool.number("kn", 1e9, 1e-6, kBig, {"N/m", "the tool's own normal stiffness (steel)"});
+    t.speed = tool.number("speed", t.speed, 1e-6, 100.0, {"m/s", "travel speed along +x"});
+    t.lateral = tool.number("lateral", t.lateral, -1e3, 1e3, {"m", "y of the tool's centre (inside the bin)"});
+    t.start_gap = tool.number("start_gap", t.start_gap, 0.0, 10.0, {"m", "gap between the tool's front and the bed at the start"});
+    t.kn = tool.number("kn", t.kn, 1e-6, kBig, {"N/m", "the tool's own normal stiffness (steel)"});
     t.ks = tool.number("ks", t.kn, 0.0, kBig, {"N/m", "the tool's own shear stiffness", "kn"});
-    t.friction = tool.number("friction", 0.5, 0.0, 10.0, {"", "soil-tool friction (**assumption**: not given by the paper)"});
+    t.friction = tool.number("friction", t.friction, 0.0, 10.0, {"", "soil-tool friction (**assumption**: not given by the paper)"});
     Table shape = tool.table("shape");
     SubsoilerParams& p = t.shape;
     auto length = [&](const char* key, double& v, const char* meaning) { v = shape.number(key, v, 1e-4, 10.0, {"m", meaning}); };
@@ -343,11 +343,11 @@ Scene scene_from(const toml::value& root, const std::string& path, Schema* schem
   }
 
   Table run = top.table("run");
-  s.run.record_every = static_cast<int>(run.integer("record_every", 10, 1, 1000000, {"", "steps between rows of force.csv"}));
+  s.run.record_every = static_cast<int>(run.integer("record_every", s.run.record_every, 1, 1000000, {"", "steps between rows of force.csv"}));
   s.run.end_at = run.number("end_at", s.bed.bin.length, 0.0, 1e3, {"m", "tip position where the pass ends", "the bin's length"});
-  s.run.vtk_every = run.number("vtk_every", 0.25, 0.0, 1e3, {"m", "travel between VTK frames (particles and tool; 0: none)"});
-  s.run.checkpoint_minutes = run.number("checkpoint_minutes", 10.0, 0.0, 1e6, {"min", "wall-clock minutes between checkpoints of a pass (0: none)"});
-  s.run.checkpoint_every = static_cast<int>(run.integer("checkpoint_every", 0, 0, 1000000000, {"", "also a checkpoint every this many steps (0: none)"}));
+  s.run.vtk_every = run.number("vtk_every", s.run.vtk_every, 0.0, 1e3, {"m", "travel between VTK frames (particles and tool; 0: none)"});
+  s.run.checkpoint_minutes = run.number("checkpoint_minutes", s.run.checkpoint_minutes, 0.0, 1e6, {"min", "wall-clock minutes between checkpoints of a pass (0: none)"});
+  s.run.checkpoint_every = static_cast<int>(run.integer("checkpoint_every", s.run.checkpoint_every, 0, 1000000000, {"", "also a checkpoint every this many steps (0: none)"}));
   s.run.dt_factor = run.number("dt_factor", s.bed.dt_factor, 1e-4, 1.0,
       {"", "the pass's time step as a fraction of the stability estimate (the bed settles with [solver] dt_factor; [solver] dt overrides both)",
        "[solver] dt_factor"});
@@ -401,11 +401,11 @@ Scene scene_from(const toml::value& root, const std::string& path, Schema* schem
     f.height = static_cast<int>(size[1]);
   }
   f.slab = figures.number("slab", s.bed.diameter, 1e-4, 10.0, {"m", "thickness of the slices", "one particle diameter"});
-  f.behind = figures.number("behind", 0.05, -10.0, 10.0, {"m", "the front slice lies this far behind the tip"});
-  f.speed_threshold = figures.number("speed_threshold", 0.05, 0.0, 10.0, {"", "disturbed: faster than this fraction of the tool's speed"});
-  f.displacement_threshold = figures.number("displacement_threshold", 0.5, 0.0, 100.0,
+  f.behind = figures.number("behind", f.behind, -10.0, 10.0, {"m", "the front slice lies this far behind the tip"});
+  f.speed_threshold = figures.number("speed_threshold", f.speed_threshold, 0.0, 10.0, {"", "disturbed: faster than this fraction of the tool's speed"});
+  f.displacement_threshold = figures.number("displacement_threshold", f.displacement_threshold, 0.0, 100.0,
       {"diameters", "disturbed (second measure): moved more than this since the start"});
-  f.alpha = figures.number("alpha", 1.5, 0.5, 100.0, {"diameters", "alpha radius of the disturbed region's outline"});
+  f.alpha = figures.number("alpha", f.alpha, 0.5, 100.0, {"diameters", "alpha radius of the disturbed region's outline"});
   const std::vector<double> camera = figures.numbers("camera",
       {"", "the 3d view: azimuth (deg, 0 looks along +y), elevation (deg, -90..90), zoom (> 0)",
        "[" + short_number(f.azimuth) + ", " + short_number(f.elevation) + ", " + short_number(f.zoom) + "]", true});
@@ -417,7 +417,7 @@ Scene scene_from(const toml::value& root, const std::string& path, Schema* schem
     f.elevation = camera[1];
     f.zoom = camera[2];
   }
-  f.bonds = figures.boolean("bonds", false, {"", "force images: intact bonds drawn as thin grey lines beneath the network"});
+  f.bonds = figures.boolean("bonds", f.bonds, {"", "force images: intact bonds drawn as thin grey lines beneath the network"});
   figures.finish();
 
   top.finish();

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 #include <toml.hpp>
+#include <utility>
 #include <vector>
 
 #include "app/scene.hpp"
@@ -23,6 +24,11 @@ namespace soilbin::toml_checked {
 // words where it is not a constant ("kn", "bin length / 2"). The reader's own default, type
 // and range make up the rest; docs/scenes.md is written from these (`soilbin keys`).
 struct Doc {
+  Doc() = default;
+  Doc(std::string unit_, std::string meaning_, std::optional<std::string> default_text_ = std::nullopt,
+      bool default_is_literal_ = false)
+      : unit(std::move(unit_)), meaning(std::move(meaning_)), default_text(std::move(default_text_)),
+        default_is_literal(default_is_literal_) {}
   std::string unit, meaning;
   std::optional<std::string> default_text;
   bool default_is_literal = false;  // default_text is the TOML of a constant (an array), not words
