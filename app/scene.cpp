@@ -244,7 +244,7 @@ Scene scene_from(const toml::value& root, const std::string& path, Schema* schem
   s.model.damping.local = damping.number("local", s.model.damping.local, 0.0, 1.0, {"", "local (non-viscous) damping"});
   s.model.damping.viscous = damping.number("viscous", s.model.damping.viscous, 0.0, 1.0, {"", "critical ratio of the normal and shear dashpots"});
   {
-    const std::string mass = damping.text("shear_mass", "rotational",
+    const std::string mass = damping.text("shear_mass", s.model.damping.shear_mass_with_rotation ? "rotational" : "reduced",
         {"", "the shear dashpot's mass: the tangential mode's, rotation included (ours), or the reduced mass m_c (PFC's linear model); docs/physics.md"},
         "\"rotational\", \"reduced\"");
     if (mass != "rotational" && mass != "reduced")
@@ -259,8 +259,9 @@ Scene scene_from(const toml::value& root, const std::string& path, Schema* schem
   Table solver = top.table("solver");
   s.dt_requested = solver.number("dt", s.dt_requested, 0.0, 1.0, {"s", "time step (0: from dt_factor); above the stability limit it is refused"});
   s.bed.dt_factor = solver.number("dt_factor", s.bed.dt_factor, 1e-4, 1.0, {"", "dt = factor x stability limit when dt is not given"});
-  s.model.neighbor_skin = solver.number("skin", 0.2, 1e-3, 2.0,
-      {"diameters", "Verlet skin: a speed setting only (the motion is the same to the bit for any skin)"}) * s.bed.diameter;
+  s.skin = solver.number("skin", s.skin, 1e-3, 2.0,
+      {"diameters", "Verlet skin: a speed setting only (the motion is the same to the bit for any skin)"});
+  s.model.neighbor_skin = s.skin * s.bed.diameter;
   s.model.reorder_every_steps = static_cast<int>(solver.integer("reorder_every_steps", s.model.reorder_every_steps, 0, 1000000000,
       {"", "spatial reordering (with a full list build) every this many steps (0: never); it changes the motion's bits, the skin does not"}));
   s.model.partial_rebuilds = solver.boolean("partial_rebuilds", s.model.partial_rebuilds,
@@ -276,23 +277,23 @@ Scene scene_from(const toml::value& root, const std::string& path, Schema* schem
   if (tool.value()) {
     ToolSpec& t = s.tool;
     t.present = true;
-    t.kind = tool.text("kind", "T1", {"", "the paper's points on the curved shank, the arc calibration subsoiler, or a user STL"},
+    t.kind = tool.text("kind", t.kind, {"", "the paper's points on the curved shank, the arc calibration subsoiler, or a user STL"},
                        "T1, T2, T3, T4, arc, stl");
     const std::set<std::string> kinds = {"T1", "T2", "T3", "T4", "arc", "stl"};
     if (!kinds.count(t.kind))
       Table::fail(*tool.raw("kind"), "key 'tool.kind' = \"" + t.kind + "\" is not a tool", "one of T1, T2, T3, T4, arc, stl");
-    t.file = tool.text("file", "", {"", "the STL file for kind = \"stl\" (relative to the scene file)"});
+    t.file = tool.text("file", t.file, {"", "the STL file for kind = \"stl\" (relative to the scene file)"});
     if (t.kind == "stl" && t.file.empty())
       Table::fail(*tool.value(), "[tool] kind = \"stl\" needs a file", "add file = \"path/to/tool.stl\"");
     if (!t.file.empty() && t.file[0] != '/') {
       const std::string dir = path.find('/') == std::string::npos ? "." : path.substr(0, path.rfind('/'));
       t.file = dir + "/" + t.file;
     }
-    const std::string units = tool.text("units", "m", {"", "units of the STL file"}, "m, mm, cm, in");
+    t.units = tool.text("units", t.units, {"", "units of the STL file"}, "m, mm, cm, in");
     const std::map<std::string, double> scale = {{"m", 1.0}, {"mm", 0.001}, {"cm", 0.01}, {"in", 0.0254}};
-    if (!scale.count(units)) Table::fail(*tool.raw("units"), "key 'tool.units' = \"" + units + "\" is unknown", "m, mm, cm or in");
-    t.to_metres = scale.at(units);
-    t.depth = tool.number("depth", t.kind == "arc" ? 0.30 : 0.35, 0.0, 1e3,
+    if (!scale.count(t.units)) Table::fail(*tool.raw("units"), "key 'tool.units' = \"" + t.units + "\" is unknown", "m, mm, cm or in");
+    t.to_metres = scale.at(t.units);
+    t.depth = tool.number("depth", t.kind == "arc" ? ToolSpec::kArcDepth : t.depth, 0.0, 1e3,
                           {"m", "depth of the tool's lowest point below the bed surface (less than the bed height)", "0.35 (arc: 0.30)"});
     if (t.depth >= s.bed.height)
       tool.fail_at("depth", "the tool is deeper than the bed", "[bed] height is " + std::to_string(s.bed.height) + " m",
@@ -344,16 +345,19 @@ Scene scene_from(const toml::value& root, const std::string& path, Schema* schem
 
   Table run = top.table("run");
   s.run.record_every = static_cast<int>(run.integer("record_every", s.run.record_every, 1, 1000000, {"", "steps between rows of force.csv"}));
-  s.run.end_at = run.number("end_at", s.bed.bin.length, 0.0, 1e3, {"m", "tip position where the pass ends", "the bin's length"});
+  s.run.end_at = run.number("end_at", s.run.end_at > 0 ? s.run.end_at : s.bed.bin.length, 0.0, 1e3,
+                            {"m", "tip position where the pass ends", "the bin's length"});
   s.run.vtk_every = run.number("vtk_every", s.run.vtk_every, 0.0, 1e3, {"m", "travel between VTK frames (particles and tool; 0: none)"});
   s.run.checkpoint_minutes = run.number("checkpoint_minutes", s.run.checkpoint_minutes, 0.0, 1e6, {"min", "wall-clock minutes between checkpoints of a pass (0: none)"});
   s.run.checkpoint_every = static_cast<int>(run.integer("checkpoint_every", s.run.checkpoint_every, 0, 1000000000, {"", "also a checkpoint every this many steps (0: none)"}));
   s.run.dt_factor = run.number("dt_factor", s.bed.dt_factor, 1e-4, 1.0,
       {"", "the pass's time step as a fraction of the stability estimate (the bed settles with [solver] dt_factor; [solver] dt overrides both)",
        "[solver] dt_factor"});
-  s.run.stable_from = run.number("stable_from", std::min(0.7, 0.7 / 1.5 * s.bed.bin.length), -1e3, 1e3,
+  // The default window is the paper bin's, scaled down in shorter bins.
+  const double paper_length = BinSpec{}.length;
+  s.run.stable_from = run.number("stable_from", std::min(s.run.stable_from, s.run.stable_from / paper_length * s.bed.bin.length), -1e3, 1e3,
       {"m", "start of the travel window (tip position) of the draft mean", "0.7 (x length / 1.5 in shorter bins)"});
-  s.run.stable_to = run.number("stable_to", std::min(1.4, 1.4 / 1.5 * s.bed.bin.length), -1e3, 1e3,
+  s.run.stable_to = run.number("stable_to", std::min(s.run.stable_to, s.run.stable_to / paper_length * s.bed.bin.length), -1e3, 1e3,
       {"m", "end of the travel window of the draft mean", "1.4 (x length / 1.5 in shorter bins)"});
   if (s.run.stable_to <= s.run.stable_from) {
     const toml::value* at = run.raw("stable_to") ? run.raw("stable_to") : run.raw("stable_from");

@@ -21,8 +21,10 @@ struct ToolSpec {
   bool present = false;
   std::string kind = "T1";      // T1, T2, T3, T4, arc, or stl
   std::string file;             // for kind = "stl", relative to the scene file
-  double to_metres = 1.0;       // units: "m" 1, "mm" 0.001, "cm" 0.01, "in" 0.0254
+  std::string units = "m";      // of the STL file: m, mm, cm, in
+  double to_metres = 1.0;       // from units: "m" 1, "mm" 0.001, "cm" 0.01, "in" 0.0254
   double depth = 0.35;          // m below the bed surface of the tool's lowest point
+  static constexpr double kArcDepth = 0.30;  // the arc subsoiler's default depth (its working depth)
   double speed = 0.8;           // m/s along +x
   double lateral = 0.0;         // y of the tool frame's origin
   double start_gap = 0.05;      // m between the tool's front and the bed (x = 0) at t = 0
@@ -67,6 +69,7 @@ struct Scene {
   Model model;               // damping, bonds, walls, lists; dt chosen later
   double dt_requested = 0.0; // 0: dt_factor x stability limit
   int threads = 0;           // 0: OpenMP's default
+  double skin = 0.2;         // [solver] skin: the Verlet skin in particle diameters (model.neighbor_skin in m)
   std::string cache_dir = "output/cache";
   ToolSpec tool;
   RunSpec run;

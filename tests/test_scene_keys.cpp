@@ -103,5 +103,7 @@ TEST(SceneKeys, SceneCommandShowsEveryKeyWithItsOrigin) {
   EXPECT_EQ(j["solver.reorder_every_steps"]["value"], "500");
   EXPECT_NE(j["particles.ks"]["origin"].get<std::string>().find("/paper/bed.toml:"), std::string::npos);
   for (const soilbin::SceneKey& k : soilbin::scene_keys())
-    if (k.path != "bed.porosity") EXPECT_TRUE(j.contains(k.path)) << k.path;
+    if (k.path != "bed.porosity") {
+      EXPECT_TRUE(j.contains(k.path)) << k.path;
+    }
 }
