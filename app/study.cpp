@@ -436,10 +436,17 @@ int run_study_command(const StudyOptions& o) {
   write_study_report(s, run.root(), c.rows, chosen, at_chosen, points);
   std::printf("study %s: chosen %s = %g; report in %s/report.md\n", s.name.c_str(), s.parameter.c_str(), chosen,
               run.root().c_str());
-  for (std::size_t k = 0; k < s.points.size(); ++k)
-    std::printf("  %-4s draft %7.0f N (se %.0f N over %zu seeds), measured %7.0f N, RE %5.2f %%\n", s.points[k].name.c_str(),
-                points[k].draft.mean, points[k].draft.se, points[k].draft.n, s.points[k].measured,
-                100 * relative_error(points[k].draft.mean, s.points[k].measured));
+  for (std::size_t k = 0; k < s.points.size(); ++k) {
+    const StudyPoint& p = s.points[k];
+    const Replicates& d = points[k].draft;
+    std::string spread = d.n > 1 ? " (se " + fmt("%.0f", d.se) + " N over " + std::to_string(d.n) + " seeds)" : "";
+    // A procedure check is not scored against the full-scale measurements (its report says why).
+    std::string against = s.procedure_check
+                              ? (p.full_scale > 0 ? "; soilbin at full scale " + fmt("%.0f", p.full_scale) + " N" : "")
+                              : ", measured " + fmt("%.0f", p.measured) + " N, RE " +
+                                    fmt("%.2f", 100 * relative_error(d.mean, p.measured)) + " %";
+    std::printf("  %-4s draft %7.0f N%s%s\n", p.name.c_str(), d.mean, spread.c_str(), against.c_str());
+  }
   return 0;
 }
 
