@@ -101,8 +101,10 @@ toml::value resolve_includes(const std::string& path, std::vector<std::string>& 
   for (const std::string& f : chain)
     if (fs::weakly_canonical(fs::path(f)).string() == canonical)
       throw SceneError("[error] scene " + path + ": included in a cycle: " + chain_text(chain) + " -> " + path);
-  if (!chain.empty() && !fs::is_regular_file(path))  // also keeps a device or a folder from being read
-    throw SceneError("[error] scene " + path + ": cannot open the file (included by " + chain_text(chain) + ")");
+  if (!fs::is_regular_file(path))  // also keeps a device or a folder from being read
+    throw SceneError("[error] scene " + path + ": cannot open the file" +
+                     (chain.empty() ? std::string(fs::exists(path) ? " (not a regular file)" : "")
+                                    : " (included by " + chain_text(chain) + ")"));
   chain.push_back(path);
   toml::value own = parse_file(path, "scene");
   std::vector<std::string> includes;
