@@ -49,7 +49,7 @@ std::string seed_suffix(std::int64_t seed) { return "-seed-" + std::to_string(se
 // The study's cases and their passes, read when finished and run when asked for.
 class StudyRun {
  public:
-  StudyRun(const Study& s, const StudyOptions& o) : s_(s), o_(o), root_(out_dir(s, o)) {
+  StudyRun(const Study& s, const StudyOptions& o) : s_(s), o_(o), root_(out_dir(s, o)), listing_(o.list) {
     seeds_ = s.seeds.empty() ? std::vector<std::int64_t>{-1} : s.seeds;
     n_sweep_ = static_cast<int>(s.values.size());
     n_refine_ = s.refine;
@@ -66,7 +66,7 @@ class StudyRun {
     std::ostringstream r;
     r << "sweep 0.." << n_sweep_ - 1;
     if (n_refine_ > 0) r << ", refinement " << n_sweep_ << ".." << n_sweep_ + n_refine_ - 1;
-    if (n_chosen_ > 0) r << ", the chosen value on seeds 2.." << seeds_.size() << ": " << calibration_cases() << ".."
+    if (n_chosen_ > 0) r << ", the chosen value on the other seeds " << calibration_cases() << ".."
                          << calibration_cases() + n_chosen_ - 1;
     if (n_points_ > 0) r << ", points " << calibration_cases() + n_chosen_ << ".." << cases() - 1;
     return r.str();
@@ -156,7 +156,6 @@ class StudyRun {
 
   // --list: every case and its state (the later ones wait for the calibration's choice).
   void list(const Calibration& c) {
-    listing_ = true;
     std::printf("study %s: %d cases (%s)\n", s_.file.c_str(), cases(), ranges().c_str());
     const std::int64_t seed = first_seed();
     for (int k = 0; k < n_sweep_; ++k) {
@@ -279,7 +278,8 @@ class StudyRun {
   std::string root_;
   std::vector<std::int64_t> seeds_;
   int n_sweep_ = 0, n_refine_ = 0, n_chosen_ = 0, n_points_ = 0;
-  bool ran_target_ = false, listing_ = false;
+  bool listing_ = false;  // --list: read what is finished, run nothing
+  bool ran_target_ = false;
   std::vector<int> missing_;
 };
 

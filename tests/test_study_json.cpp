@@ -199,3 +199,63 @@ TEST(StudyJson, AReplicatedStudyReportsMeansAndStandardErrorsOverSeeds) {
   EXPECT_FALSE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "collected cases of another scene";
   EXPECT_NE(slurp(root / "stale.log").find("not finished"), std::string::npos) << slurp(root / "stale.log");
 }
+
+// --list reads and prints; it runs no case and makes no folder (the quick study's case 0 would
+// build a bed and run a pass here if it did).
+TEST(StudyJson, ListingRunsNothing) {
+  const fs::path root = fs::temp_directory_path() / "soilbin_study_list";
+  fs::remove_all(root);
+  const std::string cmd = std::string(SOILBIN_EXE) + " study " + SOILBIN_SCENES + "/quick/study.toml --list --out " +
+                          root.string() + " > " + (fs::temp_directory_path() / "soilbin_study_list.txt").string() + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cmd;
+  EXPECT_FALSE(fs::exists(root)) << "--list made " << root;
+  const std::string listing = slurp(fs::temp_directory_path() / "soilbin_study_list.txt");
+  EXPECT_NE(listing.find("kn = 9000"), std::string::npos) << listing;
+  EXPECT_NE(listing.find("[to run]"), std::string::npos) << listing;
+  EXPECT_NE(listing.find("waits for the calibration"), std::string::npos) << listing;
+}
+
+// A study split into cases (as over sessions or a cluster) gives the whole run's tables to the
+// bit; a finished case is read, not run again; a point cannot run before the calibration.
+TEST(StudyJson, SplitCasesGiveTheWholeRunsTables) {
+  const fs::path root = fs::temp_directory_path() / "soilbin_study_split";
+  fs::remove_all(root);
+  fs::create_directories(root);
+  std::ofstream(root / "tiny.toml") << "[bin]\nlength = 0.30\nwidth = 0.20\n"
+                                    << "[bed]\nheight = 0.10\nporosity = 0.40\nseed = 5\n"
+                                    << "[bed.making]\nexpand_steps = 1000\nsettle_ratio = 1e-3\n"
+                                    << "[tool]\nkind = \"T2\"\ndepth = 0.05\nfriction = 0.5\n"
+                                    << "[run]\nvtk_every = 0\n[figures]\nimages = []\n"
+                                    << "[cache]\ndir = \"" << (root / "cache").string() << "\"\n";
+  std::ofstream(root / "study.toml") << "name = \"split\"\nseeds = [1, 2]\n[set]\nbond.normal_strength = 1.5e4\n"
+                                     << "[calibration]\nscene = \"tiny.toml\"\nparameter = \"tool.friction\"\n"
+                                     << "values = [0.2, 0.5]\nmeasured = 1e-3\n"
+                                     << "[points.P]\nscene = \"tiny.toml\"\nmeasured = 10.0\n";
+  const std::string study = (root / "study.toml").string();
+  auto run = [&](const std::string& args, const fs::path& log) {
+    const std::string cmd = std::string(SOILBIN_EXE) + " study " + study + " " + args + " --threads 1 > " + log.string() + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  ASSERT_EQ(run("--out " + (root / "whole").string(), root / "whole.log"), 0) << slurp(root / "whole.log");
+  // A point before the calibration is refused, naming it.
+  EXPECT_NE(run("--case 3 --out " + (root / "early").string(), root / "early.log"), 0);
+  EXPECT_NE(slurp(root / "early.log").find("calibration is not finished"), std::string::npos) << slurp(root / "early.log");
+  // Cases 0, 1 (the sweep on seed 1), 2 (the chosen value on seed 2), 3 and 4 (the point on both).
+  for (int k = 0; k < 5; ++k) {
+    const fs::path log = root / ("case" + std::to_string(k) + ".log");
+    ASSERT_EQ(run("--case " + std::to_string(k) + " --out " + (root / "split").string(), log), 0) << slurp(log);
+  }
+  ASSERT_EQ(run("--case 0 --out " + (root / "split").string(), root / "again.log"), 0);
+  EXPECT_NE(slurp(root / "again.log").find("finished before"), std::string::npos) << slurp(root / "again.log");
+  ASSERT_EQ(run("--collect --out " + (root / "split").string(), root / "collect.log"), 0) << slurp(root / "collect.log");
+  const nlohmann::json whole = nlohmann::json::parse(slurp(root / "whole/study.json"));
+  const nlohmann::json split = nlohmann::json::parse(slurp(root / "split/study.json"));
+  EXPECT_EQ(whole["table3"], split["table3"]);
+  EXPECT_EQ(whole["table4"], split["table4"]);
+  EXPECT_EQ(whole["table4"][0]["n_seeds"], 2);
+  EXPECT_EQ(whole["table3"]["at_chosen"]["n_seeds"], 2);
+  // The two seeds are different beds: a standard error above zero.
+  EXPECT_GT(whole["table4"][0]["draft_se_N"].get<double>(), 0.0);
+}
