@@ -1,5 +1,7 @@
 #include "app/bed_cache.hpp"
 
+#include "app/resources.hpp"
+
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -47,6 +49,8 @@ void check_requested_time_step(const Scene& s) {
 }
 
 ObtainedBed obtain_bed(const Scene& scene, const Model& model, bool rebuild, bool quiet) {
+  // Before anything is allocated: a bed that cannot fit is refused with the numbers.
+  refuse_what_cannot_fit(scene, estimate_resources(scene, false, 1, scene.cache_dir));
   ObtainedBed bed;
   Model m = bed_model(model);
   const std::string key_text = bed_cache_text(scene.bed, m);

@@ -12,6 +12,7 @@
 #include "sim/bed_builder.hpp"
 #include "sim/checkpoint.hpp"
 #include "sim/measure.hpp"
+#include "app/resources.hpp"
 #include "sim/timestep.hpp"
 
 namespace soilbin {
@@ -25,6 +26,11 @@ int run_bed_command(const BedOptions& o) {
   if (threads > 0) omp_set_num_threads(threads);
 
   check_requested_time_step(scene);
+  if (o.dry_run) {
+    const ResourceEstimate e = estimate_resources(scene, false, threads, scene.cache_dir);
+    std::printf("%s", o.json ? estimate_json(e).c_str() : describe_estimate(scene, e).c_str());
+    return 0;
+  }
   Model model = scene.model;
   ObtainedBed bed = obtain_bed(scene, model, o.rebuild, o.quiet);
   Data& data = bed.data;

@@ -8,6 +8,7 @@
 
 #include "app/commands.hpp"
 #include "app/pass.hpp"
+#include "app/resources.hpp"
 
 namespace soilbin {
 
@@ -19,6 +20,15 @@ int run_run_command(const RunOptions& o) {
   const std::string out = o.out.empty() ? (fs::path("output") / fs::path(o.scene).parent_path().filename()).string() +
                                               "-" + fs::path(o.scene).stem().string()
                                         : o.out;
+  const ResourceEstimate estimate = estimate_resources(scene, true, threads, out);
+  if (o.dry_run) {
+    std::printf("%s", o.json ? estimate_json(estimate).c_str() : describe_estimate(scene, estimate).c_str());
+    return 0;
+  }
+  refuse_what_cannot_fit(scene, estimate);
+  if (estimate.disk_free > 0 && estimate.disk_bytes > estimate.disk_free && !o.quiet)
+    std::fprintf(stderr, "soilbin: warning: the outputs need about %.0f MB and %s has %.0f MB free ([run] vtk_every = 0 "
+                 "writes no VTK frames)\n", estimate.disk_bytes / 1e6, out.c_str(), estimate.disk_free / 1e6);
   const PassResult r = run_pass(scene, out, o.quiet,
                                   o.resume      ? FolderPolicy::resume
                                   : o.overwrite ? FolderPolicy::overwrite

@@ -13,6 +13,7 @@ struct BedOptions {
   bool json = false;     // print summary.json on stdout
   bool rebuild = false;  // ignore the cache
   bool quiet = false;
+  bool dry_run = false;  // print what it would need (particles, memory, disk, time) and stop
 };
 
 int run_bed_command(const BedOptions& options);
@@ -35,6 +36,7 @@ struct RunOptions {
   bool quiet = false;
   bool resume = false;     // continue from the output folder's checkpoint
   bool overwrite = false;  // replace an earlier run's folder
+  bool dry_run = false;    // print what it would need (particles, memory, disk, time) and stop
   std::vector<std::string> settings;  // --set KEY=VALUE over the scene
 };
 

@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   bed_cmd->add_flag("--json", bed.json, "print the summary as JSON on stdout");
   bed_cmd->add_flag("--rebuild", bed.rebuild, "build the bed even if a cached one exists");
   bed_cmd->add_flag("--quiet", bed.quiet, "no progress output");
+  bed_cmd->add_flag("--dry-run", bed.dry_run, "print what the bed would need (particles, memory, disk, time) and stop");
 
   soilbin::ToolOptions tool;
   CLI::App* tool_cmd = app.add_subcommand("tool", "build the scene's tool, check it, and write it as STL");
@@ -58,6 +59,7 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   run_cmd->add_flag("--json", run.json, "print the summary as JSON on stdout");
   run_cmd->add_flag("--quiet", run.quiet, "no progress output");
+  run_cmd->add_flag("--dry-run", run.dry_run, "print what the pass would need (particles, memory, disk, time) and stop");
   CLI::Option* resume_flag =
       run_cmd->add_flag("--resume", run.resume, "continue a killed run from its folder's checkpoint (pass.sbck)");
   run_cmd->add_flag("--overwrite", run.overwrite, "replace the results of an earlier run in the output folder")

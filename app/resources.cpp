@@ -1,0 +1,160 @@
+#include "app/resources.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "app/bed_cache.hpp"
+#include "app/scene_tool.hpp"
+#include "sim/timestep.hpp"
+
+namespace soilbin {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Measured on the development machine (AMD EPYC VM, 2026-12-16; docs/performance.md): the
+// paper's pass peaks at 693 MB with 136 500 spheres, the quick one at 75 MB with 8 800; a
+// checkpoint holds 624 bytes a sphere (bonds included), a snapshot 120, a VTK frame 68; a
+// pass steps 5.4 M particle-steps/s on 2 threads and about 3.0 M on one.
+constexpr double kBytesPerParticle = 5000.0;
+constexpr double kBaseBytes = 80e6;
+constexpr double kCheckpointBytesPerParticle = 640.0;
+constexpr double kSnapshotBytesPerParticle = 125.0;
+constexpr double kVtkBytesPerParticle = 70.0;
+constexpr double kParticleStepsPerSecondOneThread = 3.0e6;
+constexpr double kThreadScaling = 0.86;  // rate ~ threads^0.86 (1.8x on 2 threads)
+// A settled bed's contacts and bonds make its step this fraction of the six-contact floor of one
+// particle (the paper bed 0.70, the quick one 0.76).
+constexpr double kSettledBedStepRatio = 0.72;
+// A bed's build: the radius expansion and, typically, two settling phases of the paper bed's
+// length (2 300 and 1 200 steps).
+constexpr std::uint64_t kTypicalSettleSteps = 3500;
+
+double memory_available() {
+  std::ifstream in("/proc/meminfo");
+  std::string key;
+  double kb = 0;
+  std::string unit;
+  while (in >> key >> kb >> unit)
+    if (key == "MemAvailable:") return kb * 1024.0;
+  return 0.0;
+}
+
+double disk_free(const std::string& dir) {
+  fs::path p = fs::absolute(dir.empty() ? "." : dir);
+  while (!p.empty() && !fs::exists(p)) p = p.parent_path();
+  std::error_code ec;
+  const fs::space_info s = fs::space(p.empty() ? fs::path(".") : p, ec);
+  return ec ? 0.0 : static_cast<double>(s.available);
+}
+
+std::string gb(double bytes) {
+  char b[32];
+  std::snprintf(b, sizeof b, bytes >= 1e9 ? "%.1f GB" : "%.0f MB", bytes >= 1e9 ? bytes / 1e9 : bytes / 1e6);
+  return b;
+}
+
+// dt from one particle of the scene's soil with the six-contact floor, scaled to a settled bed.
+double time_step(const Scene& s, double factor) {
+  if (s.dt_requested > 0) return s.dt_requested;
+  Model m = s.model;
+  m.walls.clear();
+  m.tools.clear();
+  Data d;
+  const double r = 0.5 * s.bed.diameter * (1.0 - s.bed.diameter_spread);
+  d.particles.add(Vec3::Zero(), r, s.bed.material.density, s.bed.material.kn, s.bed.material.ks, 0.0);
+  return factor * kSettledBedStepRatio * time_step_limits(m, d).estimate;
+}
+
+}  // namespace
+
+ResourceEstimate estimate_resources(const Scene& s, bool with_pass, int threads, const std::string& out_dir) {
+  ResourceEstimate e;
+  e.threads = threads > 0 ? threads : omp_get_max_threads();
+  const double sphere = M_PI / 6.0 * std::pow(s.bed.diameter, 3.0);
+  e.particles = s.bed.particles > 0
+                    ? s.bed.particles
+                    : static_cast<std::size_t>((1.0 - s.bed.porosity) * s.bed.bin.length * s.bed.bin.width * s.bed.height / sphere);
+  const double n = static_cast<double>(e.particles);
+  e.bed_cached = fs::exists(bed_cache_file(s));
+  e.memory_bytes = kBaseBytes + kBytesPerParticle * n;
+  e.memory_available = memory_available();
+  if (!e.bed_cached) e.bed_steps = s.bed.expand_steps + kTypicalSettleSteps;
+  double disk = e.bed_cached ? 0.0 : kCheckpointBytesPerParticle * n;  // the cached bed
+  double particle_steps = static_cast<double>(e.bed_steps) * n;
+  e.dt = time_step(s, s.bed.dt_factor);
+  if (with_pass && s.tool.present) {
+    e.dt = time_step(s, s.run.dt_factor);
+    const PreparedTool tool = prepare_tool(s);
+    const double travel = s.run.end_at - tool.model.start.x();
+    e.pass_steps = static_cast<std::uint64_t>(std::ceil(travel / s.tool.speed / e.dt));
+    particle_steps += static_cast<double>(e.pass_steps) * n;
+    e.snapshots = static_cast<int>(s.figures.snapshots.size());
+    e.vtk_frames = s.run.vtk_every > 0 ? static_cast<int>(std::floor(travel / s.run.vtk_every)) + 1 : 0;
+    disk += kCheckpointBytesPerParticle * n + e.snapshots * kSnapshotBytesPerParticle * n +
+            e.vtk_frames * kVtkBytesPerParticle * n;
+  }
+  e.disk_bytes = disk;
+  e.disk_free = disk_free(out_dir);
+  e.seconds = particle_steps / (kParticleStepsPerSecondOneThread * std::pow(static_cast<double>(e.threads), kThreadScaling));
+  return e;
+}
+
+void refuse_what_cannot_fit(const Scene& s, const ResourceEstimate& e) {
+  if (e.memory_available <= 0 || e.memory_bytes <= e.memory_available) return;
+  const double fits = (e.memory_available - kBaseBytes) / kBytesPerParticle;
+  const double d_fit = s.bed.diameter * std::cbrt(static_cast<double>(e.particles) / std::max(fits, 1.0));
+  std::ostringstream msg;
+  msg << s.file << ": the bed of " << e.particles << " spheres would need about " << gb(e.memory_bytes)
+      << " of memory and this machine has " << gb(e.memory_available) << " available; nothing was started. "
+      << "It would fit with at most " << static_cast<long long>(std::max(fits, 0.0)) << " spheres: [particles] diameter "
+      << d_fit << " m or more, a smaller [bin], or a smaller [bed] height or particle count";
+  throw std::runtime_error(msg.str());
+}
+
+std::string describe_estimate(const Scene& s, const ResourceEstimate& e) {
+  std::ostringstream o;
+  char line[256];
+  o << "estimate for " << s.file << " (before any work; from figures measured on an AMD EPYC VM, docs/performance.md)\n";
+  std::snprintf(line, sizeof line, "  particles   %zu%s\n", e.particles, e.bed_cached ? " (the bed is cached)" : "");
+  o << line;
+  o << "  memory      " << gb(e.memory_bytes) << " at peak (available " << (e.memory_available > 0 ? gb(e.memory_available) : "unknown") << ")\n";
+  o << "  disk        " << gb(e.disk_bytes) << " (" << (e.bed_cached ? "" : "the cached bed, ") << "a checkpoint, "
+    << e.snapshots << (e.snapshots == 1 ? " snapshot, " : " snapshots, ") << e.vtk_frames << " VTK frames; free " << gb(e.disk_free) << ")\n";
+  std::snprintf(line, sizeof line, "  time step   %.3g s; %llu steps to build the bed, %llu for the pass\n", e.dt,
+                static_cast<unsigned long long>(e.bed_steps), static_cast<unsigned long long>(e.pass_steps));
+  o << line;
+  std::snprintf(line, sizeof line, "  time        about %.1f min on %d thread%s\n", e.seconds / 60.0, e.threads, e.threads == 1 ? "" : "s");
+  o << line;
+  if (e.memory_available > 0 && e.memory_bytes > e.memory_available) o << "  it does not fit in memory\n";
+  if (e.disk_free > 0 && e.disk_bytes > e.disk_free) o << "  its outputs do not fit on the disk\n";
+  return o.str();
+}
+
+std::string estimate_json(const ResourceEstimate& e) {
+  nlohmann::ordered_json j;
+  j["particles"] = e.particles;
+  j["bed_cached"] = e.bed_cached;
+  j["memory_bytes"] = e.memory_bytes;
+  j["memory_available_bytes"] = e.memory_available;
+  j["disk_bytes"] = e.disk_bytes;
+  j["disk_free_bytes"] = e.disk_free;
+  j["snapshots"] = e.snapshots;
+  j["vtk_frames"] = e.vtk_frames;
+  j["dt_s"] = e.dt;
+  j["bed_steps"] = e.bed_steps;
+  j["pass_steps"] = e.pass_steps;
+  j["seconds"] = e.seconds;
+  j["threads"] = e.threads;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace soilbin

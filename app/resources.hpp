@@ -1,0 +1,36 @@
+#pragma once
+// What a run will need, known before any work: particles, peak memory, disk and time, from
+// the scene alone and figures measured on the development machine (docs/performance.md). A
+// bed that cannot fit in the memory available is refused before anything is allocated.
+#include <cstdint>
+#include <string>
+
+#include "app/scene.hpp"
+
+namespace soilbin {
+
+struct ResourceEstimate {
+  std::size_t particles = 0;
+  bool bed_cached = false;
+  double memory_bytes = 0, memory_available = 0;  // peak resident; MemAvailable (0: unknown)
+  double disk_bytes = 0, disk_free = 0;           // outputs and checkpoints; free space where they go
+  int snapshots = 0, vtk_frames = 0;
+  double dt = 0;                                  // the pass's (or the bed's) time step, s
+  std::uint64_t bed_steps = 0, pass_steps = 0;    // the bed's typical build (0 when cached)
+  double seconds = 0;                             // wall time on `threads` threads
+  int threads = 1;
+};
+
+// `with_pass`: a tool's pass after the bed (soilbin run); else the bed only (soilbin bed).
+// `out_dir`: where the outputs go (its free space is checked).
+ResourceEstimate estimate_resources(const Scene& scene, bool with_pass, int threads, const std::string& out_dir);
+
+// Throws, naming the numbers and what would make it fit, when the memory needed exceeds what
+// the machine has available.
+void refuse_what_cannot_fit(const Scene& scene, const ResourceEstimate& estimate);
+
+// The estimate as text lines, and as JSON.
+std::string describe_estimate(const Scene& scene, const ResourceEstimate& estimate);
+std::string estimate_json(const ResourceEstimate& estimate);
+
+}  // namespace soilbin
