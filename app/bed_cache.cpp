@@ -31,17 +31,21 @@ std::string bed_cache_file(const Scene& scene) {
   return (fs::path(scene.cache_dir) / ("bed-" + hex64(key) + ".sbck")).string();
 }
 
-void check_requested_time_step(const Scene& s) {
-  if (s.dt_requested <= 0.0) return;
-  // An upper bound of the stable step before anything is built: the six-contact floor of
-  // the smallest particle.
+TimeStepLimits smallest_particle_limits(const Scene& s) {
   Model m = s.model;
   m.walls.clear();
   m.tools.clear();
   Data d;
   const double r = 0.5 * s.bed.diameter * (1.0 - s.bed.diameter_spread);
   d.particles.add(Vec3::Zero(), r, s.bed.material.density, s.bed.material.kn, s.bed.material.ks, 0.0);
-  const double limit = stable_time_step_limit(m, d);
+  return time_step_limits(m, d);
+}
+
+void check_requested_time_step(const Scene& s) {
+  if (s.dt_requested <= 0.0) return;
+  // An upper bound of the stable step before anything is built: the six-contact floor of
+  // the smallest particle.
+  const double limit = smallest_particle_limits(s).stable;
   if (s.dt_requested > limit)
     throw std::invalid_argument(s.file + ": [solver] dt = " + std::to_string(s.dt_requested) +
                                 " s is above the stability limit " + std::to_string(limit) +

@@ -5,6 +5,7 @@
 
 #include "app/scene.hpp"
 #include "sim/bed_builder.hpp"
+#include "sim/timestep.hpp"
 
 namespace soilbin {
 
@@ -17,6 +18,10 @@ struct ObtainedBed {
 
 // Where the scene's bed is (or will be) cached.
 std::string bed_cache_file(const Scene& scene);
+
+// The time-step limits of the scene's smallest particle alone, at the six-contact floor: what
+// is known of the step before a bed is built.
+TimeStepLimits smallest_particle_limits(const Scene& scene);
 
 // Refuses a requested [solver] dt above the loosest stability bound before any work.
 void check_requested_time_step(const Scene& scene);

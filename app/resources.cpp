@@ -65,13 +65,7 @@ std::string gb(double bytes) {
 // dt from one particle of the scene's soil with the six-contact floor, scaled to a settled bed.
 double time_step(const Scene& s, double factor) {
   if (s.dt_requested > 0) return s.dt_requested;
-  Model m = s.model;
-  m.walls.clear();
-  m.tools.clear();
-  Data d;
-  const double r = 0.5 * s.bed.diameter * (1.0 - s.bed.diameter_spread);
-  d.particles.add(Vec3::Zero(), r, s.bed.material.density, s.bed.material.kn, s.bed.material.ks, 0.0);
-  return factor * kSettledBedStepRatio * time_step_limits(m, d).estimate;
+  return factor * kSettledBedStepRatio * smallest_particle_limits(s).estimate;
 }
 
 }  // namespace

@@ -22,4 +22,16 @@ inline int run_soilbin(const std::string& args) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// A bed of a few hundred spheres and a short T2 pass (seconds a pass), its bed cached in
+// `cache_dir`; VTK frames every `vtk_every` m of travel (0: none).
+inline void write_tiny_scene(const std::filesystem::path& file, const std::filesystem::path& cache_dir,
+                             const std::string& vtk_every = "0") {
+  std::ofstream(file) << "[bin]\nlength = 0.30\nwidth = 0.20\n"
+                      << "[bed]\nheight = 0.10\nporosity = 0.40\nseed = 5\n"
+                      << "[bed.making]\nexpand_steps = 1000\nsettle_ratio = 1e-3\n"
+                      << "[tool]\nkind = \"T2\"\ndepth = 0.05\nfriction = 0.5\n"
+                      << "[run]\nvtk_every = " << vtk_every << "\n[figures]\nimages = []\n"
+                      << "[cache]\ndir = \"" << cache_dir.string() << "\"\n";
+}
+
 }  // namespace soilbin::testing

@@ -51,12 +51,7 @@ TEST(Resources, TheDryRunCountsWhatThePassDoes) {
   const fs::path root = fs::path(SOILBIN_TEST_OUT) / "resources_pass";
   fs::remove_all(root);
   fs::create_directories(root);
-  std::ofstream(root / "tiny.toml") << "[bin]\nlength = 0.30\nwidth = 0.20\n"
-                                    << "[bed]\nheight = 0.10\nporosity = 0.40\nseed = 5\n"
-                                    << "[bed.making]\nexpand_steps = 1000\nsettle_ratio = 1e-3\n"
-                                    << "[tool]\nkind = \"T2\"\ndepth = 0.05\n"
-                                    << "[run]\nvtk_every = 0.1\n[figures]\nimages = []\n"
-                                    << "[cache]\ndir = \"" << (root / "cache").string() << "\"\n";
+  soilbin::testing::write_tiny_scene(root / "tiny.toml", root / "cache", "0.1");
   const std::string scene = (root / "tiny.toml").string();
   ASSERT_EQ(run("run " + scene + " --dry-run --json --out " + (root / "pass").string(), root / "dry.json"), 0)
       << slurp(root / "dry.json");

@@ -222,12 +222,7 @@ TEST(StudyJson, SplitCasesGiveTheWholeRunsTables) {
   const fs::path root = fs::temp_directory_path() / "soilbin_study_split";
   fs::remove_all(root);
   fs::create_directories(root);
-  std::ofstream(root / "tiny.toml") << "[bin]\nlength = 0.30\nwidth = 0.20\n"
-                                    << "[bed]\nheight = 0.10\nporosity = 0.40\nseed = 5\n"
-                                    << "[bed.making]\nexpand_steps = 1000\nsettle_ratio = 1e-3\n"
-                                    << "[tool]\nkind = \"T2\"\ndepth = 0.05\nfriction = 0.5\n"
-                                    << "[run]\nvtk_every = 0\n[figures]\nimages = []\n"
-                                    << "[cache]\ndir = \"" << (root / "cache").string() << "\"\n";
+  soilbin::testing::write_tiny_scene(root / "tiny.toml", root / "cache");
   std::ofstream(root / "study.toml") << "name = \"split\"\nseeds = [1, 2]\n[set]\nbond.normal_strength = 1.5e4\n"
                                      << "[calibration]\nscene = \"tiny.toml\"\nparameter = \"tool.friction\"\n"
                                      << "values = [0.2, 0.5]\nmeasured = 1e-3\n"

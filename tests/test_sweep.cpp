@@ -28,12 +28,7 @@ using soilbin::testing::slurp;
 fs::path tiny_scene(const fs::path& root) {
   fs::create_directories(root);
   const fs::path scene = root / "tiny.toml";
-  std::ofstream(scene) << "[bin]\nlength = 0.30\nwidth = 0.20\n"
-                       << "[bed]\nheight = 0.10\nporosity = 0.40\nseed = 5\n"
-                       << "[bed.making]\nexpand_steps = 1000\nsettle_ratio = 1e-3\n"
-                       << "[tool]\nkind = \"T2\"\ndepth = 0.05\nfriction = 0.5\n"
-                       << "[run]\nvtk_every = 0\n[figures]\nimages = []\n"
-                       << "[cache]\ndir = \"" << (root / "cache").string() << "\"\n";
+  soilbin::testing::write_tiny_scene(scene, root / "cache");
   return scene;
 }
 
