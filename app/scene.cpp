@@ -97,13 +97,18 @@ std::string chain_text(const std::vector<std::string>& chain) {
 // `text` collects every file's bytes in that order: a checkpoint is tied to all of them.
 toml::value resolve_includes(const std::string& path, std::vector<std::string>& chain, std::string& text) {
   namespace fs = std::filesystem;
-  const std::string canonical = fs::weakly_canonical(fs::path(path)).string();
+  std::error_code ec;  // a name too long or unreadable is "cannot open", not an exception of the OS layer
+  auto canonical_of = [&](const std::string& p) {
+    const fs::path c = fs::weakly_canonical(fs::path(p), ec);
+    return ec ? p : c.string();
+  };
+  const std::string canonical = canonical_of(path);
   for (const std::string& f : chain)
-    if (fs::weakly_canonical(fs::path(f)).string() == canonical)
+    if (canonical_of(f) == canonical)
       throw SceneError("[error] scene " + path + ": included in a cycle: " + chain_text(chain) + " -> " + path);
-  if (!fs::is_regular_file(path))  // also keeps a device or a folder from being read
+  if (!fs::is_regular_file(path, ec))  // also keeps a device or a folder from being read
     throw SceneError("[error] scene " + path + ": cannot open the file" +
-                     (chain.empty() ? std::string(fs::exists(path) ? " (not a regular file)" : "")
+                     (chain.empty() ? std::string(fs::exists(path, ec) ? " (not a regular file)" : "")
                                     : " (included by " + chain_text(chain) + ")"));
   chain.push_back(path);
   toml::value own = parse_file(path, "scene");

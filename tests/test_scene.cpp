@@ -246,3 +246,21 @@ TEST(Scene, ResolvedValuesNameTheFileAndLineThatSetThem) {
   EXPECT_TRUE(has(find("tool.friction").origin, "--set")) << find("tool.friction").origin;
   EXPECT_TRUE(find("include").key.empty()) << "include is resolved, not a value";
 }
+
+// A path the file system cannot even look up (too long) is the same clear error as a missing file,
+// for the scene and for an include, not an exception of the OS layer.
+TEST(Scene, APathTooLongIsCannotOpen) {
+  const std::string long_name = std::string(SOILBIN_TEST_OUT) + "/" + std::string(5000, 'a') + ".toml";
+  try {
+    load_scene(long_name);
+    ADD_FAILURE() << "accepted";
+  } catch (const SceneError& e) {
+    EXPECT_TRUE(has(e.what(), "cannot open the file")) << e.what();
+  }
+  try {
+    load_scene(write_temp("long_include.toml", "include = \"" + std::string(5000, 'b') + ".toml\"\n"));
+    ADD_FAILURE() << "accepted";
+  } catch (const SceneError& e) {
+    EXPECT_TRUE(has(e.what(), "cannot open the file")) << e.what();
+  }
+}
