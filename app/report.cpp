@@ -208,6 +208,36 @@ void write_table4(std::ostringstream& md, const Study& s, const std::vector<Repl
 
 }  // namespace
 
+void write_calibration_files(const Study& s, const std::string& root, const std::vector<CalibrationRow>& rows) {
+  std::ostringstream csv;
+  csv << s.parameter << ",draft_N,draft_std_N,relative_error,paper_draft_N,refined\n";
+  for (const CalibrationRow& r : rows)
+    csv << r.value << ',' << r.draft << ',' << r.draft_std << ',' << r.relative_error << ',' << r.paper << ','
+        << (r.refined ? 1 : 0) << '\n';
+  fs::create_directories(root);
+  write_file_atomically((fs::path(root) / "calibration.csv").string(), csv.str());
+  Plot plot;
+  const std::string unit = s.unit.empty() ? "" : " (" + s.unit + ")";
+  plot.title = "Calibration: simulated draft against " + s.parameter;
+  plot.x_label = (s.parameter == "kn" ? std::string("particle stiffness Kn = Ks") : s.parameter) + unit;
+  plot.y_label = "draft force (N)";
+  PlotSeries ours{"soilbin", {}, {}, true, {}}, paper{"paper (PFC3D)", {}, {}, true, {}};
+  std::vector<CalibrationRow> sorted = rows;
+  std::sort(sorted.begin(), sorted.end(), [](const CalibrationRow& a, const CalibrationRow& b) { return a.value < b.value; });
+  for (const CalibrationRow& r : sorted) {
+    ours.x.push_back(r.value);
+    ours.y.push_back(r.draft);
+    if (r.paper > 0) {
+      paper.x.push_back(r.value);
+      paper.y.push_back(r.paper);
+    }
+  }
+  plot.series.push_back(ours);
+  if (!paper.x.empty()) plot.series.push_back(paper);
+  plot.lines.push_back({"measured " + f("%.0f", s.measured) + " N", s.measured});
+  draw_plot(plot, (fs::path(root) / "calibration.png").string());
+}
+
 void write_study_report(const Study& s, const std::string& root, const std::vector<CalibrationRow>& cal, double chosen,
                         const ReplicatedPass& at_chosen, const std::vector<ReplicatedPass>& replicated_points) {
   std::vector<PassResult> points;  // each point's pass on the first seed: the figures and force plots

@@ -283,36 +283,6 @@ class StudyRun {
   std::vector<int> missing_;
 };
 
-void write_calibration_files(const Study& s, const std::string& root, const std::vector<CalibrationRow>& rows) {
-  std::ostringstream csv;
-  csv << s.parameter << ",draft_N,draft_std_N,relative_error,paper_draft_N,refined\n";
-  for (const CalibrationRow& r : rows)
-    csv << r.value << ',' << r.draft << ',' << r.draft_std << ',' << r.relative_error << ',' << r.paper << ','
-        << (r.refined ? 1 : 0) << '\n';
-  fs::create_directories(root);
-  write_file_atomically((fs::path(root) / "calibration.csv").string(), csv.str());
-  Plot plot;
-  const std::string unit = s.unit.empty() ? "" : " (" + s.unit + ")";
-  plot.title = "Calibration: simulated draft against " + s.parameter;
-  plot.x_label = (s.parameter == "kn" ? std::string("particle stiffness Kn = Ks") : s.parameter) + unit;
-  plot.y_label = "draft force (N)";
-  PlotSeries ours{"soilbin", {}, {}, true, {}}, paper{"paper (PFC3D)", {}, {}, true, {}};
-  std::vector<CalibrationRow> sorted = rows;
-  std::sort(sorted.begin(), sorted.end(), [](const CalibrationRow& a, const CalibrationRow& b) { return a.value < b.value; });
-  for (const CalibrationRow& r : sorted) {
-    ours.x.push_back(r.value);
-    ours.y.push_back(r.draft);
-    if (r.paper > 0) {
-      paper.x.push_back(r.value);
-      paper.y.push_back(r.paper);
-    }
-  }
-  plot.series.push_back(ours);
-  if (!paper.x.empty()) plot.series.push_back(paper);
-  plot.lines.push_back({"measured " + fmt("%.0f", s.measured) + " N", s.measured});
-  draw_plot(plot, (fs::path(root) / "calibration.png").string());
-}
-
 std::string case_list(const std::vector<int>& cases) {
   std::string out;
   for (int n : cases) out += (out.empty() ? "" : ", ") + std::to_string(n);

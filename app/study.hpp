@@ -51,6 +51,9 @@ std::vector<std::array<double, 2>> illinois_search(const std::function<double(do
 // The sweep value with the smallest relative error.
 double chosen_value(const std::vector<CalibrationRow>& rows);
 
+// calibration.csv and calibration.png: the sweep's drafts against the parameter (report.cpp).
+void write_calibration_files(const Study& study, const std::string& root, const std::vector<CalibrationRow>& rows);
+
 // report.md and study.json with the paper's Table 3 and Table 4 side by side with ours, and the
 // figures (draft against travel for every point, their stable section, the calibration)
 // (report.cpp). `at_chosen` is the calibration tool at the chosen value over the seeds.
