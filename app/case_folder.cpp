@@ -79,6 +79,8 @@ PassResult run_case(const Scene& scene, const std::string& dir, nlohmann::ordere
   }
   try {
     return run_pass(scene, dir, quiet, resume ? FolderPolicy::resume : FolderPolicy::prepared);
+  } catch (const ResumableError&) {
+    throw;  // (the case stays as killed: run again, it resumes)
   } catch (const std::exception& e) {
     write_file_atomically((fs::path(dir) / "failed.txt").string(), std::string(e.what()) + "\n");
     throw;

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <vector>
 
 namespace soilbin {
 
@@ -15,6 +16,14 @@ constexpr const char* kMarker = ".soilbin-output";
 void mark(const fs::path& dir) {
   if (fs::exists(dir / kMarker)) return;
   std::ofstream(dir / kMarker) << "This folder was written by soilbin; `--overwrite` may empty it.\n";
+}
+
+// A file a killed run was writing when it died: `<name>.tmp<pid>` (every output is written
+// to such a file and renamed into place).
+bool unfinished_write(const std::string& name) {
+  const std::size_t at = name.rfind(".tmp");
+  if (at == std::string::npos || at + 4 == name.size()) return false;
+  return name.find_first_not_of("0123456789", at + 4) == std::string::npos;
 }
 
 }  // namespace
@@ -34,7 +43,13 @@ void claim_output_folder(const std::string& dir_name, FolderPolicy policy) {
   if (entries > 0) {
     const bool ours = fs::exists(dir / kMarker);
     switch (policy) {
-      case FolderPolicy::resume:
+      case FolderPolicy::resume: {  // (a killed run's half-written files go)
+        std::vector<fs::path> unfinished;
+        for (const auto& e : fs::directory_iterator(dir))
+          if (unfinished_write(e.path().filename().string())) unfinished.push_back(e.path());
+        for (const fs::path& f : unfinished) fs::remove(f);
+        break;
+      }
       case FolderPolicy::prepared:
         break;
       case FolderPolicy::overwrite:

@@ -7,7 +7,7 @@ namespace soilbin {
 enum class FolderPolicy {
   refuse,     // the folder must be absent or empty (the default)
   overwrite,  // an earlier soilbin folder is emptied first (--overwrite)
-  resume,     // the folder holds a killed run to continue (--resume)
+  resume,     // the folder holds a killed run to continue (--resume); its half-written files go
   prepared,   // the caller has just claimed the folder and put its own files there (a sweep's case.json)
 };
 

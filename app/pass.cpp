@@ -1,5 +1,6 @@
-// One pass of the scene's tool through its bed; the force on the tool against travel
-// (force.csv), the draft over the stable window (summary.json) and its plot (force.png).
+// One pass of the scene's tool through its bed: the engine stepped, the force on the tool
+// recorded, snapshots, VTK frames and checkpoints written on the way (pass_files.cpp writes
+// what the pass measured).
 #include <omp.h>
 
 #include <algorithm>
@@ -8,44 +9,27 @@
 #include <cstring>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
 #include "app/pass.hpp"
 
-#include <fstream>
-
 #include "app/bed_cache.hpp"
-#include "app/progress.hpp"
-#include "app/vtk.hpp"
-#include "geometry/disturbed_area.hpp"
 #include "app/figures.hpp"
-#include "sim/snapshot.hpp"
-#include "sim/hash.hpp"
+#include "app/pass_files.hpp"
+#include "app/progress.hpp"
 #include "app/scene_tool.hpp"
-#include "render/plot.hpp"
+#include "app/vtk.hpp"
 #include "sim/checkpoint.hpp"
-#include "sim/measure.hpp"
+#include "sim/hash.hpp"
+#include "sim/snapshot.hpp"
 #include "sim/timestep.hpp"
 
 namespace soilbin {
 
 namespace fs = std::filesystem;
-
-namespace {
-
-std::string csv_of(const std::vector<ForceRow>& rows) {
-  std::ostringstream o;
-  o.precision(9);
-  o << "time_s,travel_m,Fx_N,Fy_N,Fz_N,Mx_Nm,My_Nm,Mz_Nm\n";
-  for (const ForceRow& r : rows)
-    o << r.time << ',' << r.tip << ',' << r.fx << ',' << r.fy << ',' << r.fz << ',' << r.mx << ',' << r.my << ','
-      << r.mz << '\n';
-  return o.str();
-}
-
-}  // namespace
 
 void check_run_state(const Scene& scene, const Data& d, std::uint64_t step) {
   const Particles& p = d.particles;
@@ -67,33 +51,6 @@ void check_run_state(const Scene& scene, const Data& d, std::uint64_t step) {
     }
   }
 }
-
-namespace {
-
-struct Stats {
-  double mean = 0, stdev = 0;
-  std::size_t n = 0;
-};
-
-template <class Get>
-Stats window_stats(const std::vector<ForceRow>& rows, double from, double to, Get get) {
-  Stats s;
-  double sum = 0, sum2 = 0;
-  for (const ForceRow& r : rows)
-    if (r.tip >= from && r.tip <= to) {
-      const double v = get(r);
-      sum += v;
-      sum2 += v * v;
-      ++s.n;
-    }
-  if (s.n > 0) {
-    s.mean = sum / s.n;
-    s.stdev = std::sqrt(std::max(0.0, sum2 / s.n - s.mean * s.mean));
-  }
-  return s;
-}
-
-}  // namespace
 
 namespace {
 
@@ -127,27 +84,44 @@ PassProgress decode(const std::string& blob, const std::string& path) {
   return p;
 }
 
-// A snapshot of the pass now, saved beside its figures (`soilbin render` redraws it).
-nlohmann::ordered_json write_snapshot(const Scene& scene, const Data& d, const TriangleMesh& tool_now, double tip,
-                                      const std::vector<std::array<Index, 2>>& bonds_at_start,
-                                      const std::string& out) {
-  Snapshot snap = take_snapshot(d, tool_now, &bonds_at_start);
-  snap.scene = scene.file;
-  snap.time = d.time;
-  snap.tip = tip;
-  snap.tool_speed = scene.tool.speed;
-  snap.tool_lateral = scene.tool.lateral;
-  snap.bin_lo = Vec3(0.0, -0.5 * scene.bed.bin.width, 0.0);
-  snap.bin_hi = Vec3(scene.bed.bin.length, 0.5 * scene.bed.bin.width, scene.bed.height);
-  snap.diameter = scene.bed.diameter;
-  char tag[32];
-  std::snprintf(tag, sizeof tag, "tip%04ld", std::lround(1000 * tip));
-  const std::string file = std::string("snapshot_") + tag + ".sbsn";
-  save_snapshot((fs::path(out) / file).string(), snap);
+std::string snapshot_file(const std::string& out, double tip) {
+  char name[48];
+  std::snprintf(name, sizeof name, "snapshot_tip%04ld.sbsn", std::lround(1000 * tip));
+  return (fs::path(out) / name).string();
+}
+
+// A snapshot of the pass now, saved beside its figures (`soilbin render` redraws it). When
+// `reuse` and the snapshot of this very moment is on disk already (a pass stopped while
+// drawing its figures and resumed), the figures are drawn from it: the state a checkpoint
+// restores lacks the step's contact forces, which the saved snapshot holds.
+void write_snapshot(const Scene& scene, const Data& d, const TriangleMesh& tool_now, double tip,
+                    const std::vector<std::array<Index, 2>>& bonds_at_start, const std::string& out, bool reuse) {
+  const std::string file = snapshot_file(out, tip);
+  Snapshot snap;
+  bool saved = false;
+  if (reuse && fs::exists(file)) {
+    try {
+      snap = load_snapshot(file);
+      saved = snap.tip == tip && snap.time == d.time;
+    } catch (const std::exception&) {
+    }
+  }
+  if (!saved) {
+    snap = take_snapshot(d, tool_now, &bonds_at_start);
+    snap.scene = scene.file;
+    snap.time = d.time;
+    snap.tip = tip;
+    snap.tool_speed = scene.tool.speed;
+    snap.tool_lateral = scene.tool.lateral;
+    snap.bin_lo = Vec3(0.0, -0.5 * scene.bed.bin.width, 0.0);
+    snap.bin_hi = Vec3(scene.bed.bin.length, 0.5 * scene.bed.bin.width, scene.bed.height);
+    snap.diameter = scene.bed.diameter;
+    save_snapshot(file, snap);
+  }
+  const std::string tag = fs::path(file).stem().string().substr(std::string("snapshot_").size());
   nlohmann::ordered_json j = write_snapshot_figures(snap, scene.figures, out, tag);
-  j["snapshot"] = file;
-  write_file_atomically((fs::path(out) / (std::string("snapshot_") + tag + ".json")).string(), j.dump(2) + "\n");
-  return j;
+  j["snapshot"] = fs::path(file).filename().string();
+  write_file_atomically((fs::path(out) / ("snapshot_" + tag + ".json")).string(), j.dump(2) + "\n");
 }
 
 }  // namespace
@@ -207,10 +181,77 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, Fold
   };
   auto last_save = std::chrono::steady_clock::now();
   auto last_checkpoint = last_save;
+  std::uint64_t checkpoint_step = resumed.step;  // the step of the checkpoint on disk (0: none)
+  auto checkpoint = [&](std::uint64_t s) {
+    save_checkpoint(checkpoint_path, d, run_key, encode({s, model.dt, next_vtk, static_cast<double>(snapshots_done), rows}));
+    checkpoint_step = s;
+  };
+  // An output that cannot be written (a full disk, most often) stops the pass after a fresh
+  // checkpoint of this very step, taken before the failed output counted as done: the resumed
+  // run writes it and goes on, to the same bytes. Where not even that fits, the last good one stays.
+  std::string drawing_snapshot;  // the snapshot whose files are being written, if any
+  auto output_failure = [&](std::uint64_t s, const std::exception& e) {
+    std::string kept;
+    try {
+      // (A checkpoint holds no contact forces: without the snapshot saved, its figures could
+      // not be drawn on resuming, so the last good checkpoint is kept instead.)
+      if (!drawing_snapshot.empty() && !fs::exists(drawing_snapshot)) throw std::runtime_error("snapshot not saved");
+      checkpoint(s);
+      kept = "a checkpoint of this step is in " + checkpoint_path;
+    } catch (const std::exception&) {
+      kept = checkpoint_step > 0 ? "no fresh checkpoint fits either; the last good one, of step " +
+                                       std::to_string(checkpoint_step) + ", is kept in " + checkpoint_path
+                                 : "no checkpoint could be written";
+    }
+    const std::string head = "the pass stopped at step " + std::to_string(s) + " of " + std::to_string(total_steps) +
+                             ": " + e.what() + "; " + kept + ". ";
+    if (checkpoint_step == 0) return ResumableError(head + "Free space in " + out + " and run it again", false);
+    return ResumableError(head + "Free space in " + out + " and run the same command with --resume (a study or a "
+                          "sweep resumes its case by itself)", true);
+  };
+  // The files of step `s`: snapshots and VTK frames due, force.csv now and then, checkpoints.
+  auto write_outputs = [&](std::uint64_t s) {
+    const double tip_now = tool.model.origin_at(d.time).x();
+    const double tip_before = tool.model.origin_at(d.time - model.dt).x();
+    while (snapshots_done < snapshot_at.size() && tip_now >= snapshot_at[snapshots_done]) {
+      if (tip_before < snapshot_at[snapshots_done]) {  // (not a position the pass started beyond)
+        TriangleMesh placed = tool.mesh;
+        placed.transform(Eigen::Matrix3d::Identity(), tool.model.origin_at(d.time));
+        drawing_snapshot = snapshot_file(out, tip_now);
+        write_snapshot(scene, d, placed, tip_now, bonds_at_start, out, resume && s == resumed.step);
+        drawing_snapshot.clear();
+      }
+      ++snapshots_done;
+    }
+    if (tip_now >= next_vtk) {
+      write_vtk(tip_now);
+      next_vtk += scene.run.vtk_every;
+    }
+    // Keep what has been measured on disk as the run goes (a consistent file, written atomically).
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_save > std::chrono::seconds(30)) {
+      write_file_atomically(csv_path, force_csv(rows));
+      last_save = now;
+    }
+    const bool by_steps = scene.run.checkpoint_every > 0 && s % static_cast<std::uint64_t>(scene.run.checkpoint_every) == 0;
+    const bool by_clock = scene.run.checkpoint_minutes > 0 &&
+                          now - last_checkpoint > std::chrono::duration<double>(60.0 * scene.run.checkpoint_minutes);
+    if ((by_steps || by_clock) && s < total_steps) {
+      checkpoint(s);
+      last_checkpoint = now;
+    }
+  };
   // Where the pass's time goes (this process's share, if resumed): the engine's stages and
   // the files written on the way. Reported in summary.json.
   StageTimes stage_times;
   double output_seconds = 0.0;
+  if (resume) {  // what the checkpoint's step had still to write (nothing, unless a write failed)
+    try {
+      write_outputs(resumed.step);
+    } catch (const std::exception& e) {
+      throw output_failure(resumed.step, e);
+    }
+  }
   for (std::uint64_t s = resumed.step + 1; s <= total_steps; ++s) {
     step(model, d, &stage_times);
     const double output_from = omp_get_wtime();
@@ -227,183 +268,29 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, Fold
       try {
         check_run_state(scene, d, d.step);
       } catch (const std::runtime_error& e) {
-        throw std::runtime_error(std::string(e.what()) + (fs::exists(checkpoint_path)
+        throw std::runtime_error(std::string(e.what()) + (checkpoint_step > 0
                                                               ? "; the last checkpoint, " + checkpoint_path + ", is kept"
                                                               : ""));
       }
     }
-    const double tip_now = tool.model.origin_at(d.time).x();
-    const double tip_before = tool.model.origin_at(d.time - model.dt).x();
-    while (snapshots_done < snapshot_at.size() && tip_now >= snapshot_at[snapshots_done]) {
-      if (tip_before < snapshot_at[snapshots_done]) {  // (not a position the pass started beyond)
-        TriangleMesh placed = tool.mesh;
-        placed.transform(Eigen::Matrix3d::Identity(), tool.model.origin_at(d.time));
-        write_snapshot(scene, d, placed, tip_now, bonds_at_start, out);
-      }
-      ++snapshots_done;
-    }
-    if (tip_now >= next_vtk) {
-      write_vtk(tip_now);
-      next_vtk += scene.run.vtk_every;
-    }
-    // Keep what has been measured on disk as the run goes (a consistent file, written atomically).
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last_save > std::chrono::seconds(30)) {
-      write_file_atomically(csv_path, csv_of(rows));
-      last_save = now;
-    }
-    const bool by_steps = scene.run.checkpoint_every > 0 && s % static_cast<std::uint64_t>(scene.run.checkpoint_every) == 0;
-    const bool by_clock = scene.run.checkpoint_minutes > 0 &&
-                          now - last_checkpoint > std::chrono::duration<double>(60.0 * scene.run.checkpoint_minutes);
-    if ((by_steps || by_clock) && s < total_steps) {
-      save_checkpoint(checkpoint_path, d, run_key, encode({s, model.dt, next_vtk, static_cast<double>(snapshots_done), rows}));
-      last_checkpoint = now;
+    try {
+      write_outputs(s);
+    } catch (const std::exception& e) {
+      throw output_failure(s, e);
     }
     output_seconds += omp_get_wtime() - output_from;
   }
   progress.done();
-  write_file_atomically(csv_path, csv_of(rows));
-  std::remove(checkpoint_path.c_str());
-
-  const double from = scene.run.stable_from, to = scene.run.stable_to;
-  const Stats draft = window_stats(rows, from, to, [](const ForceRow& r) { return -r.fx; });
-  const Stats vertical = window_stats(rows, from, to, [](const ForceRow& r) { return r.fz; });
-  const Stats lateral = window_stats(rows, from, to, [](const ForceRow& r) { return r.fy; });
-  Plot plot;
-  plot.title = scene.tool.kind + " at " + std::to_string(static_cast<int>(std::lround(1000 * scene.tool.depth))) +
-               " mm, " + std::to_string(speed).substr(0, 4) + " m/s: draft against travel";
-  plot.x_label = "travel of the tool's tip (m)";
-  plot.y_label = "draft force (N)";
-  PlotSeries series;
-  series.label = scene.tool.kind;
-  for (const ForceRow& r : rows) {
-    series.x.push_back(r.tip);
-    series.y.push_back(-r.fx);
-  }
-  plot.series.push_back(std::move(series));
-  plot.shade_from = from;
-  plot.shade_to = to;
-  plot.shade_label = "stable section";
-  char mean_label[64];
-  std::snprintf(mean_label, sizeof mean_label, "mean %.0f N", draft.mean);
-  plot.lines.push_back({mean_label, draft.mean});
-  draw_plot(plot, (fs::path(out) / "force.png").string());
-  const double wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-  nlohmann::ordered_json j;
-  j["scene"] = scene.file;
-  j["tool"] = scene.tool.kind;
-  j["depth"] = scene.tool.depth;
-  j["speed"] = speed;
-  j["kn"] = scene.bed.material.kn;
-  j["particles"] = d.particles.size();
-  j["dt"] = model.dt;
-  j["steps"] = total_steps;
-  j["stable_window"] = {from, to};
-  j["stable_samples"] = draft.n;
-  j["draft_mean"] = draft.mean;
-  j["draft_std"] = draft.stdev;
-  j["vertical_mean"] = vertical.mean;
-  j["lateral_mean"] = lateral.mean;
-  // The snapshots' records, read back from their files (so that a resumed run has them all).
-  nlohmann::ordered_json snapshots = nlohmann::ordered_json::array();
-  for (const auto& e : fs::directory_iterator(out)) {
-    const std::string name = e.path().filename().string();
-    if (name.rfind("snapshot_tip", 0) == 0 && e.path().extension() == ".json") {
-      std::ifstream in(e.path());
-      snapshots.push_back(nlohmann::ordered_json::parse(in));
-    }
-  }
-  std::sort(snapshots.begin(), snapshots.end(),
-            [](const nlohmann::ordered_json& a, const nlohmann::ordered_json& b) { return a["tip"] < b["tip"]; });
-  DisturbedAreas areas;
-  if (!snapshots.empty()) {
-    const auto& first = snapshots[0]["disturbed_area_cm2"];
-    areas.front_speed = first["front"]["speed"];
-    areas.front_displacement = first["front"]["displacement"];
-    areas.side_speed = first["side"]["speed"];
-    areas.side_displacement = first["side"]["displacement"];
-    j["disturbed_area_front_cm2"] = areas.front_speed;
-    j["disturbed_area_front_displacement_cm2"] = areas.front_displacement;
-    j["disturbed_area_side_cm2"] = areas.side_speed;
-    j["disturbed_area_side_displacement_cm2"] = areas.side_displacement;
-    j["disturbed_at_tip"] = snapshots[0]["tip"];
-  }
-  j["snapshots"] = snapshots;
-  j["bonds_broken"] = d.bonds.broken_total;
-  j["list_builds"] = d.list_builds;
-  double fastest = 0.0;
-  for (const Vec3& v : d.particles.velocity) fastest = std::max(fastest, v.norm());
-  j["fastest_particle_at_end"] = fastest;
-  j["bed_cached"] = bed.cached;
-  j["threads"] = omp_get_max_threads();
-  j["wall_seconds"] = wall_seconds;
-  j["seconds_by_stage"] = {{"neighbors", stage_times.neighbors}, {"pack", stage_times.pack},
-                           {"pairs", stage_times.pairs},         {"walls", stage_times.walls},
-                           {"tools", stage_times.tools},         {"gather", stage_times.gather},
-                           {"integrate", stage_times.integrate}, {"output_on_the_way", output_seconds}};
-  j["seconds_in_list_builds"] = {{"reorder", stage_times.reorder},       {"candidates", stage_times.candidates},
-                                 {"incidence", stage_times.incidence},   {"laws", stage_times.laws},
-                                 {"wall_lists", stage_times.wall_lists}, {"builds", stage_times.rebuilds},
-                                 {"partial_builds", stage_times.partial_rebuilds},
-                                 {"rows_searched_share", stage_times.rows ? static_cast<double>(stage_times.rows_searched) /
-                                                                                static_cast<double>(stage_times.rows)
-                                                                          : 0.0}};
-  write_file_atomically((fs::path(out) / "summary.json").string(), j.dump(2) + "\n");
+  // The pass's files; the checkpoint goes only once they are all written.
   PassResult result;
-  result.rows = std::move(rows);
-  result.draft_mean = draft.mean;
-  result.draft_std = draft.stdev;
-  result.vertical_mean = vertical.mean;
-  result.lateral_mean = lateral.mean;
-  result.stable_samples = draft.n;
-  result.particles = d.particles.size();
-  result.bonds_broken = d.bonds.broken_total;
-  result.dt = model.dt;
-  result.wall_seconds = wall_seconds;
-  result.steps = total_steps;
-  result.bed_cached = bed.cached;
-  result.disturbed = areas;
+  try {
+    result = finish_pass(scene, out, d, rows, {model.dt, total_steps, bed.cached, stage_times, output_seconds, t0});
+  } catch (const std::exception& e) {
+    throw output_failure(total_steps, e);
+  }
+  std::remove(checkpoint_path.c_str());
   return result;
 }
 
-PassResult read_pass(const std::string& out) {
-  const std::string summary_path = (fs::path(out) / "summary.json").string();
-  const std::string csv_path = (fs::path(out) / "force.csv").string();
-  std::ifstream js(summary_path);
-  if (!js) throw std::runtime_error(summary_path + ": missing (has this case been run?)");
-  PassResult r;
-  try {
-    const nlohmann::json j = nlohmann::json::parse(js);
-    r.draft_mean = j.at("draft_mean");
-    r.draft_std = j.at("draft_std");
-    r.vertical_mean = j.at("vertical_mean");
-    r.lateral_mean = j.at("lateral_mean");
-    r.stable_samples = j.at("stable_samples");
-    r.particles = j.at("particles");
-    r.bonds_broken = j.at("bonds_broken");
-    r.dt = j.at("dt");
-    r.steps = j.at("steps");
-    r.wall_seconds = j.at("wall_seconds");
-    r.disturbed.front_speed = j.value("disturbed_area_front_cm2", -1.0);
-    r.disturbed.front_displacement = j.value("disturbed_area_front_displacement_cm2", -1.0);
-    r.disturbed.side_speed = j.value("disturbed_area_side_cm2", -1.0);
-    r.disturbed.side_displacement = j.value("disturbed_area_side_displacement_cm2", -1.0);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(summary_path + ": damaged (" + e.what() + ")");
-  }
-  std::ifstream csv(csv_path);
-  if (!csv) throw std::runtime_error(csv_path + ": missing");
-  std::string line;
-  std::getline(csv, line);
-  while (std::getline(csv, line)) {
-    ForceRow row{};
-    if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &row.time, &row.tip, &row.fx, &row.fy, &row.fz,
-                    &row.mx, &row.my, &row.mz) != 8)
-      throw std::runtime_error(csv_path + ": damaged line '" + line + "'");
-    r.rows.push_back(row);
-  }
-  return r;
-}
 
 }  // namespace soilbin

@@ -1,6 +1,7 @@
 #pragma once
 // One pass of a scene's tool through its bed: the core of `soilbin run`, also used by
 // the calibration and the study.
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -30,10 +31,19 @@ struct PassResult {
   bool bed_cached = false;
 };
 
+// A pass stopped because an output could not be written (a full disk, a file-size limit):
+// `resumable` when a checkpoint is on disk to go on from once there is room. (A case folder
+// that failed this way stays resumable; it is not marked failed.)
+struct ResumableError : std::runtime_error {
+  ResumableError(const std::string& what, bool can_resume) : std::runtime_error(what), resumable(can_resume) {}
+  bool resumable;
+};
+
 // Runs the pass and writes force.csv, summary.json and force.png into `out_dir`, claimed
 // under `policy` (an earlier run's folder is refused unless told otherwise). While it runs it
 // keeps a checkpoint there (pass.sbck, removed at the end); FolderPolicy::resume continues
-// from that checkpoint, giving the same bytes as an uninterrupted run.
+// from that checkpoint, giving the same bytes as an uninterrupted run. An output that cannot
+// be written stops it with a ResumableError after a fresh checkpoint where one fits.
 PassResult run_pass(const Scene& scene, const std::string& out_dir, bool quiet,
                     FolderPolicy policy = FolderPolicy::refuse);
 

@@ -1,7 +1,9 @@
-// A run killed with SIGKILL mid-pass and resumed gives the same force.csv, byte for byte,
-// and the same summary.json apart from its timing fields, as an uninterrupted run.
+// A run killed with SIGKILL at five random steps and resumed each time gives the same
+// force.csv, byte for byte, and the same summary.json apart from its timing fields, as an
+// uninterrupted run; the killed runs' half-written files are cleared on resuming.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <fcntl.h>
 #include <unistd.h>
@@ -11,7 +13,9 @@
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <thread>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -43,6 +47,12 @@ int wait_for(pid_t pid) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
 }
 
+// The checkpoint file's inode (0: none yet).
+ino_t checkpoint_inode(const fs::path& p) {
+  struct stat st {};
+  return ::stat(p.c_str(), &st) == 0 ? st.st_ino : 0;
+}
+
 nlohmann::json without_timing(nlohmann::json j) {
   j.erase("wall_seconds");
   j.erase("bed_cached");
@@ -63,30 +73,40 @@ TEST(Resume, KilledRunResumesToTheSameBytes) {
                        << "[bed]\nheight = 0.10\nporosity = 0.40\nseed = 5\n"
                        << "[bed.making]\nexpand_steps = 1000\nsettle_ratio = 1e-3\n"
                        << "[tool]\nkind = \"T2\"\ndepth = 0.05\n"
-                       << "[run]\nvtk_every = 0\ncheckpoint_every = 500\ncheckpoint_minutes = 0\n"
+                       << "[run]\nvtk_every = 0\ncheckpoint_every = 300\ncheckpoint_minutes = 0\n"
                        << "[cache]\ndir = \"" << (root / "cache").string() << "\"\n";
   const std::string exe = SOILBIN_EXE;
   // The bed first, so that both runs start from the cache.
   ASSERT_EQ(wait_for(spawn({exe, "bed", scene.string(), "--quiet", "--out", (root / "bed").string()})), 0);
   ASSERT_EQ(wait_for(spawn({exe, "run", scene.string(), "--quiet", "--threads", "1", "--out", (root / "whole").string()})), 0);
 
+  // Killed five times, each at a random moment after the run's latest checkpoint (so at a
+  // random step between two), and resumed each time, on one thread or two.
   const fs::path cut = root / "cut";
-  const pid_t pid = spawn({exe, "run", scene.string(), "--quiet", "--threads", "1", "--out", cut.string()});
-  // Kill it once a checkpoint exists (but before the end, when the checkpoint is removed).
-  bool killed = false;
-  for (int k = 0; k < 20000 && !killed; ++k) {
-    if (fs::exists(cut / "pass.sbck")) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      killed = ::kill(pid, SIGKILL) == 0;
-    } else {
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  std::mt19937 rng(20261217);
+  for (int kill = 0; kill < 5; ++kill) {
+    const ino_t before = checkpoint_inode(cut / "pass.sbck");
+    std::vector<std::string> args{exe, "run", scene.string(), "--quiet", "--threads", kill % 2 ? "2" : "1", "--out", cut.string()};
+    if (kill > 0) args.push_back("--resume");
+    const pid_t pid = spawn(args);
+    bool killed = false;
+    for (int k = 0; k < 60000 && !killed; ++k) {
+      const ino_t now = checkpoint_inode(cut / "pass.sbck");
+      if (now != 0 && now != before) {  // (each checkpoint is a new file renamed into place)
+        std::this_thread::sleep_for(std::chrono::milliseconds(std::uniform_int_distribution<int>(0, 60)(rng)));
+        killed = ::kill(pid, SIGKILL) == 0;
+      } else {
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      }
     }
+    const int status = wait_for(pid);
+    ASSERT_TRUE(killed) << "kill " << kill;
+    ASSERT_EQ(status, -SIGKILL) << "the run ended before kill " << kill << " could land";
+    ASSERT_TRUE(fs::exists(cut / "pass.sbck"));
   }
-  const int status = wait_for(pid);
-  ASSERT_TRUE(killed);
-  ASSERT_EQ(status, -SIGKILL) << "the run ended before it could be killed";
-  ASSERT_TRUE(fs::exists(cut / "pass.sbck"));
   ASSERT_EQ(wait_for(spawn({exe, "run", scene.string(), "--quiet", "--threads", "2", "--resume", "--out", cut.string()})), 0);
+  for (const auto& e : fs::directory_iterator(cut))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "a killed write left " << e.path();
 
   const std::string whole_csv = slurp(root / "whole" / "force.csv");
   EXPECT_GT(whole_csv.size(), 1000u);
