@@ -1,11 +1,13 @@
 #include "sim/timestep.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
 #include "sim/bond_model.hpp"
+#include "sim/contact_model.hpp"
 
 namespace soilbin {
 
@@ -16,7 +18,18 @@ TimeStepLimits time_step_limits(const Model& model, Data& d) {
   // Per particle: translational springs (the larger of kn and ks of each contact), rotational
   // springs (ks r^2 of each contact, the bonds' bending and twist), and the contact count.
   std::vector<double> k_move(n, 0.0), k_turn(n, 0.0);
+  // ... and the viscous dashpots on the same modes (the larger of the normal and the shear
+  // dashpot of each contact for translation, the shear dashpot's arm r for rotation).
+  std::vector<double> c_move(n, 0.0), c_turn(n, 0.0);
   std::vector<int> touching(n, 0);
+  const double beta = model.damping.viscous;
+  auto dashpots = [&](double kn, double ks, double inv_mass_sum, double rotation_terms) {
+    const LinearContact c = make_linear_contact(
+        kn, ks, 0.0, inv_mass_sum,
+        shear_dashpot_inverse_mass(model.damping.shear_mass_with_rotation, inv_mass_sum, rotation_terms), beta);
+    return std::array<double, 2>{std::max(c.normal_damping, c.shear_damping), c.shear_damping};
+  };
+  auto arm = [&](Index i) { return p.radius[i] * p.radius[i] * p.inv_inertia[i]; };
   for (std::size_t k = 0; k < d.pairs.size(); ++k) {
     const Index i = d.pairs.i[k], j = d.pairs.j[k];
     const double reach = p.radius[i] + p.radius[j];
@@ -26,6 +39,10 @@ TimeStepLimits time_step_limits(const Model& model, Data& d) {
     k_move[i] += kc; k_move[j] += kc;
     k_turn[i] += ks * p.radius[i] * p.radius[i];
     k_turn[j] += ks * p.radius[j] * p.radius[j];
+    const auto c = dashpots(in_series(p.kn[i], p.kn[j]), ks, p.inv_mass[i] + p.inv_mass[j], arm(i) + arm(j));
+    c_move[i] += c[0]; c_move[j] += c[0];
+    c_turn[i] += c[1] * p.radius[i] * p.radius[i];
+    c_turn[j] += c[1] * p.radius[j] * p.radius[j];
     ++touching[i]; ++touching[j];
   }
   for (std::size_t k = 0; k < d.wall_contacts.size(); ++k) {
@@ -35,6 +52,9 @@ TimeStepLimits time_step_limits(const Model& model, Data& d) {
     const double ks = in_series(p.ks[i], w.ks);
     k_move[i] += std::max(in_series(p.kn[i], w.kn), ks);
     k_turn[i] += ks * p.radius[i] * p.radius[i];
+    const auto c = dashpots(in_series(p.kn[i], w.kn), ks, p.inv_mass[i], arm(i));
+    c_move[i] += c[0];
+    c_turn[i] += c[1] * p.radius[i] * p.radius[i];
     ++touching[i];
   }
   for (std::size_t b = 0; b < d.bonds.size(); ++b) {
@@ -47,7 +67,14 @@ TimeStepLimits time_step_limits(const Model& model, Data& d) {
     k_turn[i] += kt + beam.ks_area * p.radius[i] * p.radius[i];
     k_turn[j] += kt + beam.ks_area * p.radius[j] * p.radius[j];
   }
-  TimeStepLimits out{1e300, 1e300};
+  // A mode of mass M, spring K and dashpot C steps stably under central differences (the
+  // dashpot on the lagged velocity) while K/M dt^2 + 2 C/M dt < 4; the modes of neighbours
+  // coupled through their contacts reach up to twice a particle's own K and C (Gershgorin),
+  // so the limit taken is the root of K/M dt^2 + 2 C/M dt = 2.
+  auto damped_limit = [](double k_over_m, double c_over_m) {
+    return (std::sqrt(c_over_m * c_over_m + 2.0 * k_over_m) - c_over_m) / k_over_m;
+  };
+  TimeStepLimits out{1e300, 1e300, 1e300};
   for (std::size_t i = 0; i < n; ++i) {
     if (p.inv_mass[i] <= 0.0) continue;
     const int missing = std::max(0, 6 - touching[i]);
@@ -56,8 +83,15 @@ TimeStepLimits time_step_limits(const Model& model, Data& d) {
     const double kr = k_turn[i] + missing * ks_self * p.radius[i] * p.radius[i];
     if (km > 0.0) out.estimate = std::min(out.estimate, std::sqrt(1.0 / (p.inv_mass[i] * km)));
     if (kr > 0.0) out.stable = std::min(out.stable, std::sqrt(1.0 / (p.inv_inertia[i] * kr)));
+    if (beta > 0.0) {
+      const auto self = dashpots(kn_self, ks_self, 2.0 * p.inv_mass[i], 2.0 * arm(static_cast<Index>(i)));
+      const double cm = c_move[i] + missing * self[0];
+      const double cr = c_turn[i] + missing * self[1] * p.radius[i] * p.radius[i];
+      if (km > 0.0) out.dashpots = std::min(out.dashpots, damped_limit(km * p.inv_mass[i], cm * p.inv_mass[i]));
+      if (kr > 0.0) out.dashpots = std::min(out.dashpots, damped_limit(kr * p.inv_inertia[i], cr * p.inv_inertia[i]));
+    }
   }
-  out.stable = std::min(out.stable, out.estimate);
+  out.stable = std::min({out.stable, out.estimate, out.dashpots});
   return out;
 }
 
@@ -69,7 +103,8 @@ double choose_time_step(Model& model, Data& d, double factor, double requested) 
   if (requested > 0.0) {
     if (requested > limits.stable) {
       msg << "time step " << requested << " s is above the stability limit " << limits.stable
-          << " s (min of sqrt(m/k) and, for rotation, sqrt(I/(ks r^2)) over the particles); use at most "
+          << " s (min of sqrt(m/k), for rotation sqrt(I/(ks r^2)), and the viscous dashpots' limit " << limits.dashpots
+          << " s over the particles); use at most "
           << limits.stable << " s or leave dt unset";
       throw std::invalid_argument(msg.str());
     }
@@ -79,8 +114,9 @@ double choose_time_step(Model& model, Data& d, double factor, double requested) 
       throw std::invalid_argument("time step factor must be in (0, 1], got " + std::to_string(factor));
     model.dt = factor * limits.estimate;
     if (model.dt > limits.stable) {
-      msg << "dt_factor " << factor << " gives " << model.dt << " s, above the stability limit " << limits.stable
-          << " s; use a factor of at most " << limits.stable / limits.estimate;
+      msg << "dt_factor " << factor << " gives " << model.dt << " s, above the stability limit " << limits.stable << " s"
+          << (limits.dashpots <= limits.stable ? " (set by the viscous dashpots, [damping] viscous and shear_mass)" : "")
+          << "; use a factor of at most " << limits.stable / limits.estimate;
       throw std::invalid_argument(msg.str());
     }
   }

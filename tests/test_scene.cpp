@@ -65,7 +65,9 @@ TEST(Scene, ThePassTimeStepFactorDefaultsToTheSettlingOne) {
   const Scene both = load_scene(write_temp("b.toml", "[solver]\ndt_factor = 0.3\n[run]\ndt_factor = 0.4\n"));
   EXPECT_DOUBLE_EQ(both.bed.dt_factor, 0.3);
   EXPECT_DOUBLE_EQ(both.run.dt_factor, 0.4);
-  EXPECT_DOUBLE_EQ(load_scene(std::string(SOILBIN_SCENES) + "/paper/T1.toml").run.dt_factor, 0.4);
+  // The paper's passes keep the settling step: twice it is past the dashpots' limit.
+  const Scene t1 = load_scene(std::string(SOILBIN_SCENES) + "/paper/T1.toml");
+  EXPECT_DOUBLE_EQ(t1.run.dt_factor, t1.bed.dt_factor);
   EXPECT_TRUE(has(scene_error("[run]\ndt_factor = 1.5\n"), "dt_factor")) << scene_error("[run]\ndt_factor = 1.5\n");
 }
 
