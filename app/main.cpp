@@ -93,6 +93,8 @@ int main(int argc, char** argv) {
     add_out_threads_quiet(c, study.out, "output folder (default output/<folder>-<study>)", study.threads, study.quiet);
     add_case_options(c, study.case_index, study.collect);
     c->add_flag("--list", study.list, "print the cases, their folders and states; run nothing");
+    c->add_flag("--dry-run", study.dry_run, "print what the cases not finished would need (memory, disk, time) and stop");
+    c->add_flag("--json", study.json, "with --dry-run: the estimate as JSON");
     c->add_flag("--overwrite", study.overwrite, "run finished cases again (the folder's earlier results are replaced)");
   }
 
@@ -103,6 +105,8 @@ int main(int argc, char** argv) {
   add_out_threads_quiet(sweep_cmd, sweep.out, "output folder (default output/<folder>-<sweep>)", sweep.threads, sweep.quiet);
   add_case_options(sweep_cmd, sweep.case_index, sweep.collect);
   sweep_cmd->add_flag("--list", sweep.list, "print the cases, their folders and states; run nothing");
+  sweep_cmd->add_flag("--dry-run", sweep.dry_run, "print what the cases not finished would need (memory, disk, time) and stop");
+  sweep_cmd->add_flag("--json", sweep.json, "with --dry-run: the estimate as JSON");
   sweep_cmd->add_flag("--overwrite", sweep.overwrite, "run finished (or stale) cases again");
 
   soilbin::SoilTestOptions soil;

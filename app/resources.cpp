@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -34,9 +35,10 @@ constexpr double kThreadScaling = 0.86;  // rate ~ threads^0.86 (1.8x on 2 threa
 // A settled bed's contacts and bonds make its step this fraction of the six-contact floor of one
 // particle (the paper bed 0.70, the quick one 0.76).
 constexpr double kSettledBedStepRatio = 0.72;
-// A bed's build: the radius expansion and, typically, two settling phases of the paper bed's
-// length (2 300 and 1 200 steps).
-constexpr std::uint64_t kTypicalSettleSteps = 3500;
+// A bed's build: the radius expansion, then settling that takes about the same simulated time
+// whatever the stiffness: 0.29 s on the paper bed (2 300 + 1 200 steps of 8.28e-5 s at 1.1e4
+// N/m); at 1e5 and 1.4e5 N/m the beds took 12 700 and 16 500 steps, 1.2 and 1.3 times this.
+constexpr double kTypicalSettleSeconds = 0.29;
 
 double memory_available() {
   std::ifstream in("/proc/meminfo");
@@ -81,10 +83,13 @@ ResourceEstimate estimate_resources(const Scene& s, bool with_pass, int threads,
   e.bed_cached = fs::exists(bed_cache_file(s));
   e.memory_bytes = kBaseBytes + kBytesPerParticle * n;
   e.memory_available = memory_available();
-  if (!e.bed_cached) e.bed_steps = s.bed.expand_steps + kTypicalSettleSteps;
+  e.dt = time_step(s, s.bed.dt_factor);
+  if (!e.bed_cached) {
+    const auto settle = static_cast<std::uint64_t>(std::ceil(kTypicalSettleSeconds / e.dt));
+    e.bed_steps = s.bed.expand_steps + std::min<std::uint64_t>(settle, 2 * s.bed.max_settle_steps);
+  }
   double disk = e.bed_cached ? 0.0 : kCheckpointBytesPerParticle * n;  // the cached bed
   double particle_steps = static_cast<double>(e.bed_steps) * n;
-  e.dt = time_step(s, s.bed.dt_factor);
   if (with_pass && s.tool.present) {
     e.dt = time_step(s, s.run.dt_factor);
     const PreparedTool tool = prepare_tool(s);
@@ -149,6 +154,69 @@ std::string estimate_json(const ResourceEstimate& e) {
   j["seconds"] = e.seconds;
   j["threads"] = e.threads;
   return j.dump(2) + "\n";
+}
+
+std::string describe_plan(const std::string& title, const std::vector<PlannedCase>& cases, int threads, bool json) {
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  std::set<std::string> beds;  // the uncached beds already counted
+  double seconds = 0, disk = 0, memory = 0, available = 0, disk_free_bytes = 0;
+  int to_run = 0, beds_to_build = 0;
+  std::ostringstream text;
+  char line[320];
+  for (const PlannedCase& c : cases) {
+    if (c.finished) continue;
+    ResourceEstimate e = estimate_resources(c.scene, true, threads, c.dir);
+    double bed_seconds = 0;
+    if (!e.bed_cached) {
+      const ResourceEstimate bed = estimate_resources(c.scene, false, threads, c.dir);
+      if (beds.insert(bed_cache_file(c.scene)).second) {
+        bed_seconds = bed.seconds;
+        ++beds_to_build;
+      } else {  // built by an earlier case
+        e.seconds -= bed.seconds;
+        e.disk_bytes -= bed.disk_bytes;
+      }
+    }
+    ++to_run;
+    seconds += e.seconds;
+    disk += e.disk_bytes;
+    memory = std::max(memory, e.memory_bytes);
+    available = e.memory_available;
+    disk_free_bytes = e.disk_free;
+    std::snprintf(line, sizeof line, "%6d  %-48s %9zu  %8.1f%s\n", c.index, c.what.c_str(), e.particles, e.seconds / 60.0,
+                  bed_seconds > 0 ? ("  (bed " + std::to_string(static_cast<int>(std::lround(bed_seconds / 60.0))) + " min)").c_str() : "");
+    text << line;
+    rows.push_back({{"case", c.index}, {"what", c.what}, {"particles", e.particles}, {"seconds", e.seconds},
+                    {"bed_seconds", bed_seconds}, {"memory_bytes", e.memory_bytes}, {"disk_bytes", e.disk_bytes}});
+  }
+  if (json) {
+    nlohmann::ordered_json j;
+    j["title"] = title;
+    j["cases"] = cases.size();
+    j["to_run"] = to_run;
+    j["beds_to_build"] = beds_to_build;
+    j["seconds"] = seconds;
+    j["peak_memory_bytes"] = memory;
+    j["memory_available_bytes"] = available;
+    j["disk_bytes"] = disk;
+    j["disk_free_bytes"] = disk_free_bytes;
+    j["threads"] = threads > 0 ? threads : omp_get_max_threads();
+    j["by_case"] = rows;
+    return j.dump(2) + "\n";
+  }
+  std::ostringstream o;
+  o << "estimate for " << title << " (before any work; from figures measured on an AMD EPYC VM, docs/performance.md)\n";
+  o << "  " << cases.size() << " cases, " << to_run << " to run, " << beds_to_build << " bed" << (beds_to_build == 1 ? "" : "s")
+    << " to build\n";
+  if (to_run > 0) o << "  case  what                                             particles   minutes\n" << text.str();
+  std::snprintf(line, sizeof line, "  time        about %.1f h on %d thread%s\n", seconds / 3600.0,
+                threads > 0 ? threads : omp_get_max_threads(), threads == 1 ? "" : "s");
+  o << "  memory      " << gb(memory) << " at peak, one case at a time (available "
+    << (available > 0 ? gb(available) : "unknown") << ")\n";
+  o << "  disk        " << gb(disk) << " (free " << gb(disk_free_bytes) << ")\n" << line;
+  if (available > 0 && memory > available) o << "  a case does not fit in memory\n";
+  if (disk_free_bytes > 0 && disk > disk_free_bytes) o << "  the outputs do not fit on the disk\n";
+  return o.str();
 }
 
 }  // namespace soilbin

@@ -4,6 +4,7 @@
 // bed that cannot fit in the memory available is refused before anything is allocated.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "app/scene.hpp"
 
@@ -32,5 +33,19 @@ void refuse_what_cannot_fit(const Scene& scene, const ResourceEstimate& estimate
 // The estimate as text lines, and as JSON.
 std::string describe_estimate(const Scene& scene, const ResourceEstimate& estimate);
 std::string estimate_json(const ResourceEstimate& estimate);
+
+// One case of a study or sweep, for the estimate of the whole (`--dry-run`).
+struct PlannedCase {
+  int index = 0;
+  std::string what;  // as --list names it
+  Scene scene;
+  std::string dir;
+  bool finished = false;
+};
+
+// What the cases not finished will need together: each case's pass (and its bed, counted once
+// for the cases that share a bed not yet cached), the peak memory, the disk and the time, as
+// text or JSON.
+std::string describe_plan(const std::string& title, const std::vector<PlannedCase>& cases, int threads, bool json);
 
 }  // namespace soilbin

@@ -22,6 +22,7 @@
 
 #include "app/case_folder.hpp"
 #include "app/output_folder.hpp"
+#include "app/resources.hpp"
 #include "render/plot.hpp"
 #include "sim/checkpoint.hpp"
 
@@ -49,7 +50,7 @@ std::string seed_suffix(std::int64_t seed) { return "-seed-" + std::to_string(se
 // The study's cases and their passes, read when finished and run when asked for.
 class StudyRun {
  public:
-  StudyRun(const Study& s, const StudyOptions& o) : s_(s), o_(o), root_(out_dir(s, o)), listing_(o.list) {
+  StudyRun(const Study& s, const StudyOptions& o) : s_(s), o_(o), root_(out_dir(s, o)), listing_(o.list || o.dry_run) {
     seeds_ = s.seeds.empty() ? std::vector<std::int64_t>{-1} : s.seeds;
     n_sweep_ = static_cast<int>(s.values.size());
     n_refine_ = s.refine;
@@ -197,6 +198,37 @@ class StudyRun {
     if (known) std::printf("chosen %s = %g\n", s_.parameter.c_str(), chosen);
   }
 
+  // --dry-run: every case and its scene; where the calibration's choice is not known yet, the
+  // sweep's middle value stands in for it (and each refinement step is counted).
+  std::vector<PlannedCase> plan(const Calibration& c) const {
+    std::vector<PlannedCase> out;
+    const bool known = c.complete && !c.rows.empty();
+    const double stand_in = known ? chosen_value(c.rows) : s_.values[s_.values.size() / 2];
+    auto add = [&](int n, const std::string& what, double value, const std::string& scene, std::int64_t seed,
+                   const std::string& dir) {
+      const Scene sc = study_scene(s_, scene, value, seed);
+      out.push_back({n, what, sc, dir, case_state(dir, sc) == CaseState::finished});
+    };
+    for (int k = 0; k < n_sweep_; ++k)
+      add(k, s_.parameter + " = " + fmt("%g", s_.values[k]), s_.values[k], s_.calibration_scene, first_seed(),
+          calibration_dir(s_.values[k]));
+    for (int j = 0; j < n_refine_; ++j) {
+      const bool done = j < static_cast<int>(c.rows.size()) - n_sweep_;
+      const double v = done ? c.rows[n_sweep_ + j].value : stand_in;
+      add(n_sweep_ + j, "refinement step " + std::to_string(j + 1), v, s_.calibration_scene, first_seed(),
+          done ? calibration_dir(v) : root_ + "/calibration/(refinement step)");
+    }
+    for (int j = 1; j < static_cast<int>(seeds_.size()); ++j)
+      add(calibration_cases() + j - 1, "calibration tool, seed " + std::to_string(seeds_[j]), stand_in,
+          s_.calibration_scene, seeds_[j], calibration_dir(stand_in, seeds_[j]));
+    for (std::size_t k = 0; k < s_.points.size(); ++k)
+      for (int j = 0; j < static_cast<int>(seeds_.size()); ++j)
+        add(calibration_cases() + n_chosen_ + static_cast<int>(k * seeds_.size()) + j,
+            s_.points[k].name + (seeds_[j] >= 0 ? ", seed " + std::to_string(seeds_[j]) : ""), stand_in,
+            s_.points[k].scene, seeds_[j], point_dir(s_.points[k], j));
+    return out;
+  }
+
  private:
   void note_missing(Calibration& c, int n) {
     c.complete = false;
@@ -296,55 +328,6 @@ Study load_for(const StudyOptions& o) {
 
 }  // namespace
 
-ReplicatedPass replicated(const std::vector<std::int64_t>& seeds, const std::vector<PassResult>& passes) {
-  ReplicatedPass r;
-  r.seeds = seeds;
-  r.passes = passes;
-  std::vector<double> draft, vertical, lateral, bonds;
-  for (const PassResult& p : passes) {
-    draft.push_back(p.draft_mean);
-    vertical.push_back(p.vertical_mean);
-    lateral.push_back(p.lateral_mean);
-    bonds.push_back(static_cast<double>(p.bonds_broken));
-  }
-  r.draft = replicate_stats(draft);
-  r.vertical = replicate_stats(vertical);
-  r.lateral = replicate_stats(lateral);
-  r.bonds_broken = replicate_stats(bonds);
-  return r;
-}
-
-std::vector<std::array<double, 2>> illinois_search(const std::function<double(double)>& f, double a, double fa,
-                                                   double b, double fb, int steps, double tolerance) {
-  std::vector<std::array<double, 2>> evaluated;
-  if (std::min(std::abs(fa), std::abs(fb)) <= tolerance) return evaluated;
-  for (int k = 0; k < steps; ++k) {
-    const double v = fa == fb ? 0.5 * (a + b) : (a * fb - b * fa) / (fb - fa);
-    const double fv = f(v);
-    evaluated.push_back({v, fv});
-    if (fv * fb < 0) {
-      a = b;
-      fa = fb;
-    } else {
-      fa *= 0.5;  // Illinois: the end kept twice has its weight halved, so it cannot stall
-    }
-    b = v;
-    fb = fv;
-    if (std::abs(fv) <= tolerance) break;
-  }
-  return evaluated;
-}
-
-double relative_error(double simulated, double measured) { return std::abs(simulated - measured) / measured; }
-
-double chosen_value(const std::vector<CalibrationRow>& rows) {
-  const auto best = std::min_element(rows.begin(), rows.end(), [](const CalibrationRow& a, const CalibrationRow& b) {
-    return a.relative_error < b.relative_error;
-  });
-  if (best == rows.end()) throw std::runtime_error("calibration has no rows");
-  return best->value;
-}
-
 int run_calibrate_command(const StudyOptions& o) {
   const Study s = load_for(o);
   StudyRun run(s, o);
@@ -352,8 +335,14 @@ int run_calibrate_command(const StudyOptions& o) {
     throw std::invalid_argument("--case " + std::to_string(o.case_index) + ": the calibration has " +
                                 std::to_string(run.calibration_cases()) + " cases (0.." +
                                 std::to_string(run.calibration_cases() - 1) + ")");
-  if (!o.collect && !o.list) claim_output_folder(run.root(), FolderPolicy::resume);  // cases share it
+  if (!o.collect && !o.list && !o.dry_run) claim_output_folder(run.root(), FolderPolicy::resume);  // cases share it
   const auto c = run.calibrate();
+  if (o.dry_run) {
+    std::vector<PlannedCase> plan = run.plan(c);
+    plan.resize(static_cast<std::size_t>(run.calibration_cases()));
+    std::printf("%s", describe_plan("the calibration of " + s.file, plan, o.threads, o.json).c_str());
+    return 0;
+  }
   if (o.list) {
     run.list(c);
     return 0;
@@ -377,8 +366,12 @@ int run_study_command(const StudyOptions& o) {
   if (o.case_index >= run.cases())
     throw std::invalid_argument("--case " + std::to_string(o.case_index) + ": the study has " +
                                 std::to_string(run.cases()) + " cases (" + run.ranges() + ")");
-  if (!o.collect && !o.list) claim_output_folder(run.root(), FolderPolicy::resume);  // cases share it
+  if (!o.collect && !o.list && !o.dry_run) claim_output_folder(run.root(), FolderPolicy::resume);  // cases share it
   const auto c = run.calibrate();
+  if (o.dry_run) {
+    std::printf("%s", describe_plan("study " + s.file, run.plan(c), o.threads, o.json).c_str());
+    return 0;
+  }
   if (o.list) {
     run.list(c);
     return 0;

@@ -21,6 +21,8 @@ struct StudyOptions {
   int case_index = -1;    // run this case alone (a cluster array task, a session); -1: all not finished
   bool collect = false;   // do not run: read finished cases and write the tables
   bool list = false;      // print the cases and their state, run nothing
+  bool dry_run = false;   // print what the cases not finished would need, run nothing
+  bool json = false;      // the dry run as JSON
   bool quiet = false;
   bool overwrite = false; // run finished cases again
 };

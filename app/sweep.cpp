@@ -22,6 +22,7 @@
 #include "app/case_folder.hpp"
 #include "app/output_folder.hpp"
 #include "app/pass.hpp"
+#include "app/resources.hpp"
 #include "app/scene.hpp"
 #include "render/plot.hpp"
 #include "sim/checkpoint.hpp"
@@ -276,6 +277,13 @@ int run_sweep_command(const SweepOptions& o) {
   auto describe = [&](const SweepCase& c) {
     return labels[c.scene] + " " + settings[c.setting].label + (c.seed >= 0 ? " seed " + std::to_string(c.seed) : "");
   };
+  if (o.dry_run) {
+    std::vector<PlannedCase> plan;
+    for (const SweepCase& c : cases)
+      plan.push_back({c.index, describe(c), scenes[c.index], c.dir, case_state(c.dir, scenes[c.index]) == CaseState::finished});
+    std::printf("%s", describe_plan("sweep " + o.file, plan, o.threads, o.json).c_str());
+    return 0;
+  }
   if (o.list) {
     for (const SweepCase& c : cases)
       std::printf("%4d  %-40s %s  [%s]\n", c.index, describe(c).c_str(), c.dir.c_str(),

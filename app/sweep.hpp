@@ -74,6 +74,8 @@ struct SweepOptions {
   int case_index = -1;    // run this case alone; -1: every case not finished yet
   bool collect = false;   // run nothing: read the finished cases and write the tables
   bool list = false;      // print the cases and their state, run nothing
+  bool dry_run = false;   // print what the cases not finished would need, run nothing
+  bool json = false;      // the dry run as JSON
   bool quiet = false;
   bool overwrite = false; // run finished cases again
 };

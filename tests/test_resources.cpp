@@ -75,3 +75,40 @@ TEST(Resources, TheDryRunCountsWhatThePassDoes) {
   EXPECT_TRUE(e2["bed_cached"].get<bool>());
   EXPECT_EQ(e2["bed_steps"].get<double>(), 0.0);
 }
+
+// A sweep's dry run: every case not finished with its pass, each bed not cached counted once
+// (the cases on one bed share it), the totals the sum of the cases, and nothing written.
+TEST(Resources, ASweepsDryRunCountsEachBedOnce) {
+  const fs::path root = fs::path(SOILBIN_TEST_OUT) / "resources_sweep";
+  fs::remove_all(root);
+  fs::create_directories(root);
+  soilbin::testing::write_tiny_scene(root / "tiny.toml", root / "cache");
+  std::ofstream(root / "sweep.toml") << "scenes = [\"tiny.toml\"]\nseeds = [1, 2]\n"
+                                     << "[[vary]]\nkey = \"tool.friction\"\nvalues = [0.3]\nseeds = [1]\n"
+                                     << "[[vary]]\nkey = \"particles.kn\"\nvalues = [2.2e4]\nseeds = [1]\n";
+  const std::string out = (root / "out").string();
+  ASSERT_EQ(run("sweep " + (root / "sweep.toml").string() + " --dry-run --json --out " + out, root / "dry.json"), 0)
+      << slurp(root / "dry.json");
+  const nlohmann::json e = nlohmann::json::parse(slurp(root / "dry.json"));
+  EXPECT_EQ(e["cases"].get<int>(), 4);
+  EXPECT_EQ(e["to_run"].get<int>(), 4);
+  EXPECT_EQ(e["beds_to_build"].get<int>(), 3) << "seeds 1 and 2, and the stiffer bed; the friction case shares seed 1's";
+  double seconds = 0, disk = 0;
+  int with_bed = 0;
+  for (const auto& c : e["by_case"]) {
+    seconds += c["seconds"].get<double>();
+    disk += c["disk_bytes"].get<double>();
+    with_bed += c["bed_seconds"].get<double>() > 0 ? 1 : 0;
+    EXPECT_GT(c["seconds"].get<double>(), 0.0) << c.dump();
+  }
+  EXPECT_EQ(with_bed, 3);
+  EXPECT_NEAR(e["seconds"].get<double>(), seconds, 1e-9 * seconds);
+  EXPECT_NEAR(e["disk_bytes"].get<double>(), disk, 1e-9 * disk);
+  EXPECT_FALSE(fs::exists(out)) << "a dry run writes nothing";
+  EXPECT_FALSE(fs::exists(root / "cache")) << "and builds no bed";
+  // The text form names every case.
+  ASSERT_EQ(run("sweep " + (root / "sweep.toml").string() + " --dry-run --out " + out, root / "dry.txt"), 0);
+  const std::string text = slurp(root / "dry.txt");
+  EXPECT_NE(text.find("4 cases, 4 to run, 3 beds to build"), std::string::npos) << text;
+  EXPECT_NE(text.find("tool.friction"), std::string::npos) << text;
+}

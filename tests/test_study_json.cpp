@@ -214,6 +214,17 @@ TEST(StudyJson, ListingRunsNothing) {
   EXPECT_NE(listing.find("kn = 9000"), std::string::npos) << listing;
   EXPECT_NE(listing.find("[to run]"), std::string::npos) << listing;
   EXPECT_NE(listing.find("waits for the calibration"), std::string::npos) << listing;
+  // --dry-run: every case with its estimate (the points at a stand-in value), nothing made.
+  const fs::path dry = fs::temp_directory_path() / "soilbin_study_dry.json";
+  const std::string dry_cmd = std::string(SOILBIN_EXE) + " study " + SOILBIN_SCENES + "/quick/study.toml --dry-run --json --out " +
+                              root.string() + " > " + dry.string() + " 2>&1";
+  const int dry_status = std::system(dry_cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(dry_status) && WEXITSTATUS(dry_status) == 0) << slurp(dry);
+  EXPECT_FALSE(fs::exists(root)) << "--dry-run made " << root;
+  const nlohmann::json e = nlohmann::json::parse(slurp(dry));
+  EXPECT_EQ(e["by_case"].size(), e["cases"].get<std::size_t>()) << "every case is to run";
+  EXPECT_GT(e["cases"].get<int>(), 4);
+  EXPECT_GT(e["seconds"].get<double>(), 0.0);
 }
 
 // A study split into cases (as over sessions or a cluster) gives the whole run's tables to the
