@@ -287,8 +287,8 @@ void write_study_report(const Study& s, const std::string& root, const std::vect
   if (std::all_of(s.points.begin(), s.points.end(), [](const StudyPoint& p) { return p.paper > 0; }))
     md << "; paper " << ranking([&](std::size_t k) { return s.points[k].paper; });
   md << ".\n\n";
-  md << "| point | disturbed area, front slice (cm2) | front, by displacement (cm2) | side slice (cm2) | side, by displacement (cm2) | vertical force (N) | lateral force (N) | bonds broken | particles | steps | wall (s) |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  md << "| point | disturbed area, front slice (cm2) | front, by displacement (cm2) | side slice (cm2) | side, by displacement (cm2) | vertical force (N) | lateral force (N) | bonds broken | particles | steps |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|\n";
   auto area = [&](double a) { return a >= 0 ? f("%.0f", a) : std::string("-"); };
   for (std::size_t k = 0; k < s.points.size(); ++k)
     md << "| " << s.points[k].name << " | " << area(points[k].disturbed.front_speed) << " | "
@@ -296,7 +296,7 @@ void write_study_report(const Study& s, const std::string& root, const std::vect
        << area(points[k].disturbed.side_displacement) << " | "
        << f("%.0f", replicated_points[k].vertical.mean) << " | "
        << f("%.0f", replicated_points[k].lateral.mean) << " | " << f("%.0f", replicated_points[k].bonds_broken.mean) << " | " << points[k].particles << " | "
-       << points[k].steps << " | " << f("%.0f", points[k].wall_seconds) << " |\n";
+       << points[k].steps << " |\n";  // (no wall time: a study split into cases gives the same bytes)
   md << "\n![draft against travel](fig7_draft_vs_travel.png)\n\n![stable section](fig8_stable_section.png)\n\n";
   // Figures 9 and 10: each point's fields at its first snapshot (written by its pass).
   auto figures_of = [&](const std::string& heading, const std::string& field, const std::string& caption) {

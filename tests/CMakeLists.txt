@@ -33,6 +33,7 @@ add_executable(soilbin_tests
   test_narrow_tine.cpp
   test_scene_keys.cpp
   test_resources.cpp
+  test_cluster.cpp
 )
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO_TESTS REQUIRED IMPORTED_TARGET cairo)

@@ -227,8 +227,8 @@ TEST(StudyJson, ListingRunsNothing) {
   EXPECT_GT(e["seconds"].get<double>(), 0.0);
 }
 
-// A study split into cases (as over sessions or a cluster) gives the whole run's tables to the
-// bit; a finished case is read, not run again; a point cannot run before the calibration.
+// A study split into cases (as over sessions or a cluster) gives the whole run's study.json
+// and report.md to the byte; a finished case is read, not run again; a point cannot run before the calibration.
 TEST(StudyJson, SplitCasesGiveTheWholeRunsTables) {
   const fs::path root = fs::temp_directory_path() / "soilbin_study_split";
   fs::remove_all(root);
@@ -258,6 +258,9 @@ TEST(StudyJson, SplitCasesGiveTheWholeRunsTables) {
   ASSERT_EQ(run("--collect --out " + (root / "split").string(), root / "collect.log"), 0) << slurp(root / "collect.log");
   const nlohmann::json whole = nlohmann::json::parse(slurp(root / "whole/study.json"));
   const nlohmann::json split = nlohmann::json::parse(slurp(root / "split/study.json"));
+  // (Cluster array tasks then --collect: the same files to the byte as one run.)
+  EXPECT_TRUE(slurp(root / "whole/study.json") == slurp(root / "split/study.json"));
+  EXPECT_TRUE(slurp(root / "whole/report.md") == slurp(root / "split/report.md"));
   EXPECT_EQ(whole["table3"], split["table3"]);
   EXPECT_EQ(whole["table4"], split["table4"]);
   EXPECT_EQ(whole["table4"][0]["n_seeds"], 2);
