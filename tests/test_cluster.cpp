@@ -32,13 +32,28 @@ std::vector<std::string> lines_of(const std::string& text) {
 }
 
 // A stand-in sbatch: logs its arguments one submission a line, prints job numbers 101, 102, ...
-fs::path fake_sbatch(const fs::path& root) {
+void fake_sbatch(const fs::path& root) {
   const fs::path bin = root / "bin";
   fs::create_directories(bin);
   std::ofstream(bin / "sbatch") << "#!/bin/bash\nn=$(( $(wc -l < " << (root / "log").string() << " 2>/dev/null || echo 0) + 101 ))\n"
                                 << "echo \"$*\" >> " << (root / "log").string() << "\necho $n\n";
   fs::permissions(bin / "sbatch", fs::perms::owner_all);
-  return bin;
+}
+
+// A fresh folder holding the stand-in sbatch and the tiny scene.
+fs::path fresh_root(const std::string& name) {
+  const fs::path root = fs::path(SOILBIN_TEST_OUT) / name;
+  fs::remove_all(root);
+  fs::create_directories(root);
+  fake_sbatch(root);
+  soilbin::testing::write_tiny_scene(root / "tiny.toml", root / "cache");
+  return root;
+}
+
+// `submit.sh <args>` with the stand-in sbatch first on the PATH; its exit code (output in `said`).
+int submit(const fs::path& root, const std::string& args) {
+  return shell("PATH=" + (root / "bin").string() + ":$PATH SOILBIN=" + SOILBIN_EXE + " " +
+               (kScripts / "submit.sh").string() + " " + args + " > " + (root / "said").string() + " 2>&1");
 }
 
 }  // namespace
@@ -49,20 +64,13 @@ TEST(Cluster, TheScriptsParse) {
 }
 
 TEST(Cluster, AStudyIsSubmittedInTheOrderItsCasesNeed) {
-  const fs::path root = fs::path(SOILBIN_TEST_OUT) / "cluster_study";
-  fs::remove_all(root);
-  fs::create_directories(root);
-  const fs::path bin = fake_sbatch(root);
-  soilbin::testing::write_tiny_scene(root / "tiny.toml", root / "cache");
+  const fs::path root = fresh_root("cluster_study");
   std::ofstream(root / "study.toml") << "name = \"cluster\"\nseeds = [1, 2]\n"
                                      << "[calibration]\nscene = \"tiny.toml\"\nparameter = \"tool.friction\"\n"
                                      << "values = [0.2, 0.5]\nrefine = 2\nmeasured = 50.0\n"
                                      << "[points.P]\nscene = \"tiny.toml\"\nmeasured = 10.0\n";
   const std::string study = (root / "study.toml").string();
-  ASSERT_EQ(shell("PATH=" + bin.string() + ":$PATH SOILBIN=" + SOILBIN_EXE + " " + (kScripts / "submit.sh").string() +
-                  " study " + study + " --out " + (root / "out").string() + " > " + (root / "said").string() + " 2>&1"),
-            0)
-      << slurp(root / "said");
+  ASSERT_EQ(submit(root, "study " + study + " --out " + (root / "out").string()), 0) << slurp(root / "said");
   const std::vector<std::string> jobs = lines_of(slurp(root / "log"));
   // Seven cases: the sweep 0..1, refinement 2..3, the chosen value on seed 2 (4), the point on
   // both seeds (5..6): the sweep, two refinement steps, the rest, the collection.
@@ -81,17 +89,10 @@ TEST(Cluster, AStudyIsSubmittedInTheOrderItsCasesNeed) {
 }
 
 TEST(Cluster, ASweepIsOneArrayThenTheCollection) {
-  const fs::path root = fs::path(SOILBIN_TEST_OUT) / "cluster_sweep";
-  fs::remove_all(root);
-  fs::create_directories(root);
-  const fs::path bin = fake_sbatch(root);
-  soilbin::testing::write_tiny_scene(root / "tiny.toml", root / "cache");
+  const fs::path root = fresh_root("cluster_sweep");
   std::ofstream(root / "sweep.toml") << "scenes = [\"tiny.toml\"]\nseeds = [1, 2]\n"
                                      << "[[vary]]\nkey = \"tool.friction\"\nvalues = [0.3]\nseeds = [1]\n";
-  ASSERT_EQ(shell("PATH=" + bin.string() + ":$PATH SOILBIN=" + SOILBIN_EXE + " " + (kScripts / "submit.sh").string() +
-                  " sweep " + (root / "sweep.toml").string() + " > " + (root / "said").string() + " 2>&1"),
-            0)
-      << slurp(root / "said");
+  ASSERT_EQ(submit(root, "sweep " + (root / "sweep.toml").string()), 0) << slurp(root / "said");
   const std::vector<std::string> jobs = lines_of(slurp(root / "log"));
   ASSERT_EQ(jobs.size(), 2u) << slurp(root / "log");
   EXPECT_NE(jobs[0].find("--array=0-2 "), std::string::npos) << "base on two seeds, one factor: " << jobs[0];
