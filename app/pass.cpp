@@ -236,7 +236,7 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, Fold
     const bool by_steps = scene.run.checkpoint_every > 0 && s % static_cast<std::uint64_t>(scene.run.checkpoint_every) == 0;
     const bool by_clock = scene.run.checkpoint_minutes > 0 &&
                           now - last_checkpoint > std::chrono::duration<double>(60.0 * scene.run.checkpoint_minutes);
-    if ((by_steps || by_clock) && s < total_steps) {
+    if ((by_steps || by_clock) && s < total_steps && s != checkpoint_step) {  // (not the one just resumed from)
       checkpoint(s);
       last_checkpoint = now;
     }
