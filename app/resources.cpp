@@ -219,4 +219,12 @@ std::string describe_plan(const std::string& title, const std::vector<PlannedCas
   return o.str();
 }
 
+void warn_if_disk_is_short(const std::vector<PlannedCase>& cases, int threads) {
+  const nlohmann::json j = nlohmann::json::parse(describe_plan("", cases, threads, true));
+  const double need = j["disk_bytes"], free = j["disk_free_bytes"];
+  if (free > 0 && need > free)
+    std::fprintf(stderr, "soilbin: warning: the %d cases left need about %s of disk and their folder has %s free "
+                 "([run] vtk_every = 0 writes no VTK frames)\n", j["to_run"].get<int>(), gb(need).c_str(), gb(free).c_str());
+}
+
 }  // namespace soilbin

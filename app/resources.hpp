@@ -48,4 +48,8 @@ struct PlannedCase {
 // text or JSON.
 std::string describe_plan(const std::string& title, const std::vector<PlannedCase>& cases, int threads, bool json);
 
+// Before a study or sweep starts: a warning on stderr when the cases left would need more disk
+// than their output folder has free.
+void warn_if_disk_is_short(const std::vector<PlannedCase>& cases, int threads);
+
 }  // namespace soilbin

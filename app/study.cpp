@@ -366,7 +366,10 @@ int run_study_command(const StudyOptions& o) {
   if (o.case_index >= run.cases())
     throw std::invalid_argument("--case " + std::to_string(o.case_index) + ": the study has " +
                                 std::to_string(run.cases()) + " cases (" + run.ranges() + ")");
-  if (!o.collect && !o.list && !o.dry_run) claim_output_folder(run.root(), FolderPolicy::resume);  // cases share it
+  if (!o.collect && !o.list && !o.dry_run) {
+    claim_output_folder(run.root(), FolderPolicy::resume);  // cases share it
+    if (!o.quiet && o.case_index < 0) warn_if_disk_is_short(run.plan(StudyRun::Calibration{}), o.threads);
+  }
   const auto c = run.calibrate();
   if (o.dry_run) {
     std::printf("%s", describe_plan("study " + s.file, run.plan(c), o.threads, o.json).c_str());

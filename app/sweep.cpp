@@ -277,13 +277,15 @@ int run_sweep_command(const SweepOptions& o) {
   auto describe = [&](const SweepCase& c) {
     return labels[c.scene] + " " + settings[c.setting].label + (c.seed >= 0 ? " seed " + std::to_string(c.seed) : "");
   };
-  if (o.dry_run) {
-    std::vector<PlannedCase> plan;
-    for (const SweepCase& c : cases)
+  std::vector<PlannedCase> plan;
+  for (const SweepCase& c : cases)
+    if (o.case_index < 0 || c.index == o.case_index)
       plan.push_back({c.index, describe(c), scenes[c.index], c.dir, case_state(c.dir, scenes[c.index]) == CaseState::finished});
+  if (o.dry_run) {
     std::printf("%s", describe_plan("sweep " + o.file, plan, o.threads, o.json).c_str());
     return 0;
   }
+  if (!o.list && !o.collect && !o.quiet) warn_if_disk_is_short(plan, o.threads);
   if (o.list) {
     for (const SweepCase& c : cases)
       std::printf("%4d  %-40s %s  [%s]\n", c.index, describe(c).c_str(), c.dir.c_str(),
