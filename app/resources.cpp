@@ -156,13 +156,25 @@ std::string estimate_json(const ResourceEstimate& e) {
   return j.dump(2) + "\n";
 }
 
-std::string describe_plan(const std::string& title, const std::vector<PlannedCase>& cases, int threads, bool json) {
-  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
-  std::set<std::string> beds;  // the uncached beds already counted
-  double seconds = 0, disk = 0, memory = 0, available = 0, disk_free_bytes = 0;
-  int to_run = 0, beds_to_build = 0;
-  std::ostringstream text;
-  char line[320];
+namespace {
+
+struct CaseEstimate {
+  const PlannedCase* planned;
+  ResourceEstimate estimate;
+  double bed_seconds;  // the bed's build when this case makes it (0: cached, or an earlier case's)
+};
+
+struct PlanEstimate {
+  std::vector<CaseEstimate> cases;  // those not finished
+  int beds_to_build = 0;
+  double seconds = 0, disk = 0, memory = 0, memory_available = 0, disk_free = 0;
+};
+
+// Each case not finished, its pass and the bed it builds; a bed that several cases share and
+// that is not cached is counted with the first of them.
+PlanEstimate estimate_plan(const std::vector<PlannedCase>& cases, int threads) {
+  PlanEstimate p;
+  std::set<std::string> beds;
   for (const PlannedCase& c : cases) {
     if (c.finished) continue;
     ResourceEstimate e = estimate_resources(c.scene, true, threads, c.dir);
@@ -171,60 +183,77 @@ std::string describe_plan(const std::string& title, const std::vector<PlannedCas
       const ResourceEstimate bed = estimate_resources(c.scene, false, threads, c.dir);
       if (beds.insert(bed_cache_file(c.scene)).second) {
         bed_seconds = bed.seconds;
-        ++beds_to_build;
+        ++p.beds_to_build;
       } else {  // built by an earlier case
         e.seconds -= bed.seconds;
         e.disk_bytes -= bed.disk_bytes;
       }
     }
-    ++to_run;
-    seconds += e.seconds;
-    disk += e.disk_bytes;
-    memory = std::max(memory, e.memory_bytes);
-    available = e.memory_available;
-    disk_free_bytes = e.disk_free;
-    std::snprintf(line, sizeof line, "%6d  %-48s %9zu  %8.1f%s\n", c.index, c.what.c_str(), e.particles, e.seconds / 60.0,
-                  bed_seconds > 0 ? ("  (bed " + std::to_string(static_cast<int>(std::lround(bed_seconds / 60.0))) + " min)").c_str() : "");
-    text << line;
-    rows.push_back({{"case", c.index}, {"what", c.what}, {"particles", e.particles}, {"seconds", e.seconds},
-                    {"bed_seconds", bed_seconds}, {"memory_bytes", e.memory_bytes}, {"disk_bytes", e.disk_bytes}});
+    p.seconds += e.seconds;
+    p.disk += e.disk_bytes;
+    p.memory = std::max(p.memory, e.memory_bytes);
+    p.memory_available = e.memory_available;
+    p.disk_free = e.disk_free;
+    p.cases.push_back({&c, e, bed_seconds});
   }
+  return p;
+}
+
+}  // namespace
+
+std::string describe_plan(const std::string& title, const std::vector<PlannedCase>& cases, int threads, bool json) {
+  const PlanEstimate p = estimate_plan(cases, threads);
+  const int to_run = static_cast<int>(p.cases.size());
+  const int shown_threads = threads > 0 ? threads : omp_get_max_threads();
   if (json) {
+    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+    for (const CaseEstimate& c : p.cases)
+      rows.push_back({{"case", c.planned->index}, {"what", c.planned->what}, {"particles", c.estimate.particles},
+                      {"seconds", c.estimate.seconds}, {"bed_seconds", c.bed_seconds},
+                      {"memory_bytes", c.estimate.memory_bytes}, {"disk_bytes", c.estimate.disk_bytes}});
     nlohmann::ordered_json j;
     j["title"] = title;
     j["cases"] = cases.size();
     j["to_run"] = to_run;
-    j["beds_to_build"] = beds_to_build;
-    j["seconds"] = seconds;
-    j["peak_memory_bytes"] = memory;
-    j["memory_available_bytes"] = available;
-    j["disk_bytes"] = disk;
-    j["disk_free_bytes"] = disk_free_bytes;
-    j["threads"] = threads > 0 ? threads : omp_get_max_threads();
+    j["beds_to_build"] = p.beds_to_build;
+    j["seconds"] = p.seconds;
+    j["peak_memory_bytes"] = p.memory;
+    j["memory_available_bytes"] = p.memory_available;
+    j["disk_bytes"] = p.disk;
+    j["disk_free_bytes"] = p.disk_free;
+    j["threads"] = shown_threads;
     j["by_case"] = rows;
     return j.dump(2) + "\n";
   }
   std::ostringstream o;
+  char line[320];
   o << "estimate for " << title << " (before any work; from figures measured on an AMD EPYC VM, docs/performance.md)\n";
-  o << "  " << cases.size() << " cases, " << to_run << " to run, " << beds_to_build << " bed" << (beds_to_build == 1 ? "" : "s")
-    << " to build\n";
-  if (to_run > 0) o << "  case  what                                             particles   minutes\n" << text.str();
-  std::snprintf(line, sizeof line, "  time        about %.1f h on %d thread%s\n", seconds / 3600.0,
-                threads > 0 ? threads : omp_get_max_threads(), threads == 1 ? "" : "s");
-  o << "  memory      " << gb(memory) << " at peak, one case at a time (available "
-    << (available > 0 ? gb(available) : "unknown") << ")\n";
-  o << "  disk        " << gb(disk) << " (free " << gb(disk_free_bytes) << ")\n" << line;
-  if (available > 0 && memory > available) o << "  a case does not fit in memory\n";
-  if (disk_free_bytes > 0 && disk > disk_free_bytes) o << "  the outputs do not fit on the disk\n";
+  o << "  " << cases.size() << " cases, " << to_run << " to run, " << p.beds_to_build << " bed"
+    << (p.beds_to_build == 1 ? "" : "s") << " to build\n";
+  if (to_run > 0) o << "  case  what                                             particles   minutes\n";
+  for (const CaseEstimate& c : p.cases) {
+    const std::string bed =
+        c.bed_seconds > 0 ? "  (bed " + std::to_string(static_cast<int>(std::lround(c.bed_seconds / 60.0))) + " min)" : "";
+    std::snprintf(line, sizeof line, "%6d  %-48s %9zu  %8.1f%s\n", c.planned->index, c.planned->what.c_str(),
+                  c.estimate.particles, c.estimate.seconds / 60.0, bed.c_str());
+    o << line;
+  }
+  o << "  memory      " << gb(p.memory) << " at peak, one case at a time (available "
+    << (p.memory_available > 0 ? gb(p.memory_available) : "unknown") << ")\n";
+  o << "  disk        " << gb(p.disk) << " (free " << gb(p.disk_free) << ")\n";
+  std::snprintf(line, sizeof line, "  time        about %.1f h on %d thread%s\n", p.seconds / 3600.0, shown_threads,
+                shown_threads == 1 ? "" : "s");
+  o << line;
+  if (p.memory_available > 0 && p.memory > p.memory_available) o << "  a case does not fit in memory\n";
+  if (p.disk_free > 0 && p.disk > p.disk_free) o << "  the outputs do not fit on the disk\n";
   return o.str();
 }
 
 void warn_if_disk_is_short(const std::vector<PlannedCase>& cases, int threads) {
-  const nlohmann::json j = nlohmann::json::parse(describe_plan("", cases, threads, true));
-  const double need = j["disk_bytes"], free = j["disk_free_bytes"];
-  if (free > 0 && need > free)
-    std::fprintf(stderr, "soilbin: warning: the %d cases left need about %s of disk and their folder has %s free "
-                 "([run] vtk_every = 0 writes no VTK frames)\n", j["to_run"].get<int>(), gb(need).c_str(), gb(free).c_str());
+  const PlanEstimate p = estimate_plan(cases, threads);
+  if (p.disk_free > 0 && p.disk > p.disk_free)
+    std::fprintf(stderr, "soilbin: warning: the %zu cases left need about %s of disk and their folder has %s free "
+                 "([run] vtk_every = 0 writes no VTK frames)\n", p.cases.size(), gb(p.disk).c_str(), gb(p.disk_free).c_str());
 }
 
 }  // namespace soilbin
