@@ -1,13 +1,19 @@
 #pragma once
 // Helpers for the tests that run the soilbin command itself: a file's bytes, and a run of
 // the executable with its exit code.
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace soilbin::testing {
 
@@ -20,6 +26,44 @@ inline std::string slurp(const std::filesystem::path& p) {
 inline int run_soilbin(const std::string& args) {
   const int status = std::system((std::string(SOILBIN_EXE) + " " + args + " > /dev/null 2>&1").c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Starts `args` (args[0] the executable) in a child process, its stdout discarded and its
+// stderr written to `stderr_path` (discarded when empty); with `file_limit` > 0 its files are
+// limited to that many bytes (setrlimit RLIMIT_FSIZE, SIGXFSZ ignored: a write past the limit
+// fails with EFBIG, as on a full disk).
+inline pid_t spawn(const std::vector<std::string>& args, rlim_t file_limit = 0, const std::string& stderr_path = "") {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (file_limit > 0) {
+      const rlimit lim{file_limit, file_limit};
+      setrlimit(RLIMIT_FSIZE, &lim);
+      signal(SIGXFSZ, SIG_IGN);
+    }
+    std::vector<char*> argv;
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    dup2(::open("/dev/null", O_WRONLY), 1);
+    dup2(stderr_path.empty() ? ::open("/dev/null", O_WRONLY) : ::open(stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), 2);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// The child's exit code, or minus the signal that ended it.
+inline int wait_for(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+}
+
+// A pass's summary.json without what depends on the clock and the process (for comparing a
+// resumed pass with an uninterrupted one).
+inline nlohmann::json without_timing(nlohmann::json j) {
+  for (const char* key : {"wall_seconds", "bed_cached", "threads", "seconds_by_stage", "seconds_in_list_builds"})
+    j.erase(key);
+  return j;
 }
 
 // A bed of a few hundred spheres and a short T2 pass (seconds a pass), its bed cached in

@@ -17,33 +17,16 @@
 #include <string>
 #include <vector>
 
-#include "cli_helpers.hpp"
+#include "tests/cli_helpers.hpp"
 
 namespace fs = std::filesystem;
-using soilbin::testing::slurp;
+using namespace soilbin::testing;
 
 namespace {
 
 // `soilbin <args>` with files limited to `limit` bytes (0: no limit); its stderr into `err`.
 int run_limited(const std::vector<std::string>& args, rlim_t limit, const fs::path& err) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (limit > 0) {
-      const rlimit lim{limit, limit};
-      setrlimit(RLIMIT_FSIZE, &lim);
-      signal(SIGXFSZ, SIG_IGN);
-    }
-    std::vector<char*> argv;
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    dup2(::open("/dev/null", O_WRONLY), 1);
-    dup2(::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644), 2);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+  return wait_for(spawn(args, limit, err.string()));
 }
 
 std::vector<std::string> half_written(const fs::path& dir) {
@@ -51,12 +34,6 @@ std::vector<std::string> half_written(const fs::path& dir) {
   for (const auto& e : fs::directory_iterator(dir))
     if (e.path().filename().string().find(".tmp") != std::string::npos) found.push_back(e.path().filename().string());
   return found;
-}
-
-nlohmann::json without_timing(nlohmann::json j) {
-  for (const char* key : {"wall_seconds", "bed_cached", "threads", "seconds_by_stage", "seconds_in_list_builds"})
-    j.erase(key);
-  return j;
 }
 
 }  // namespace

@@ -17,49 +17,17 @@
 #include <thread>
 #include <vector>
 
+#include "tests/cli_helpers.hpp"
+
 namespace fs = std::filesystem;
+using namespace soilbin::testing;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-pid_t spawn(const std::vector<std::string>& args) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::vector<char*> argv;
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    const int null = ::open("/dev/null", O_WRONLY);
-    dup2(null, 1);
-    dup2(null, 2);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
-int wait_for(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
-}
 
 // The checkpoint file's inode (0: none yet).
 ino_t checkpoint_inode(const fs::path& p) {
   struct stat st {};
   return ::stat(p.c_str(), &st) == 0 ? st.st_ino : 0;
-}
-
-nlohmann::json without_timing(nlohmann::json j) {
-  j.erase("wall_seconds");
-  j.erase("bed_cached");
-  j.erase("threads");
-  j.erase("seconds_by_stage");        // this process's share of the run, by the clock
-  j.erase("seconds_in_list_builds");
-  return j;
 }
 
 }  // namespace
