@@ -51,6 +51,7 @@ endif()
 if(SOILBIN_BENCH)
   add_subdirectory(bench)
 endif()
-if(SOILBIN_FUZZ)
+if(SOILBIN_FUZZ OR SOILBIN_TESTS)
+  # libFuzzer targets (SOILBIN_FUZZ), or the replay of their seed corpora as tests.
   add_subdirectory(fuzz)
 endif()

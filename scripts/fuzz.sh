@@ -1,7 +1,7 @@
 #!/bin/sh
 # Builds the libFuzzer targets with clang (ASan + UBSan) in build-fuzz/ and runs each for
 # SECONDS (default 60) on a copy of its seed corpus. `scripts/fuzz.sh 0` only replays the
-# seed corpora (what CI does). See docs/testing.md.
+# seed corpora. Needs clang: scripts/install-deps.sh --fuzz. See docs/testing.md.
 set -eu
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
