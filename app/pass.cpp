@@ -22,6 +22,7 @@
 #include "app/progress.hpp"
 #include "app/scene_tool.hpp"
 #include "app/vtk.hpp"
+#include "app/vtk_xml.hpp"
 #include "sim/checkpoint.hpp"
 #include "sim/hash.hpp"
 #include "sim/snapshot.hpp"
@@ -171,13 +172,37 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, Fold
   Progress progress(quiet);
   // VTK frames every vtk_every metres of travel, named by the tip's position in mm.
   double next_vtk = resume ? resumed.next_vtk : scene.run.vtk_every > 0 ? tip0 : 1e300;
+  // As XML, each frame joins particles.pvd and tool.pvd, the time series ParaView opens; a
+  // resumed pass keeps the frames listed up to its checkpoint and rewrites the later ones.
+  std::vector<SeriesFrame> particle_frames, tool_frames;
+  if (resume && !scene.run.vtk_legacy)
+    for (auto* frames : {&particle_frames, &tool_frames}) {
+      *frames = read_pvd((fs::path(out) / (frames == &particle_frames ? "particles.pvd" : "tool.pvd")).string());
+      frames->erase(std::remove_if(frames->begin(), frames->end(), [&](const SeriesFrame& f) { return f.time > d.time; }),
+                    frames->end());
+    }
   auto write_vtk = [&](double tip) {
     char name[64];
     std::snprintf(name, sizeof name, "%s%05ld", tip < 0 ? "m" : "", std::lround(std::abs(tip) * 1000));
-    write_particles_vtk((fs::path(out) / (std::string("particles_tip") + name + ".vtk")).string(), d);
     TriangleMesh placed = tool.mesh;
     placed.transform(Eigen::Matrix3d::Identity(), tool.model.origin_at(d.time));
-    write_mesh_vtk((fs::path(out) / (std::string("tool_tip") + name + ".vtk")).string(), placed);
+    const std::string particles = std::string("particles_tip") + name, tool_file = std::string("tool_tip") + name;
+    if (scene.run.vtk_legacy) {
+      write_particles_vtk((fs::path(out) / (particles + ".vtk")).string(), d);
+      write_mesh_vtk((fs::path(out) / (tool_file + ".vtk")).string(), placed);
+      return;
+    }
+    write_particles_vtp((fs::path(out) / (particles + ".vtp")).string(), d, bonds_at_start);
+    write_mesh_vtp((fs::path(out) / (tool_file + ".vtp")).string(), placed, d.time);
+    auto add_frame = [&](std::vector<SeriesFrame>& frames, const std::string& file, const char* series) {
+      // (a frame written again after a failed write replaces its entry)
+      frames.erase(std::remove_if(frames.begin(), frames.end(), [&](const SeriesFrame& f) { return f.file == file; }),
+                   frames.end());
+      frames.push_back({d.time, file});
+      write_pvd((fs::path(out) / series).string(), frames);
+    };
+    add_frame(particle_frames, particles + ".vtp", "particles.pvd");
+    add_frame(tool_frames, tool_file + ".vtp", "tool.pvd");
   };
   auto last_save = std::chrono::steady_clock::now();
   auto last_checkpoint = last_save;

@@ -29,7 +29,7 @@ constexpr double kBytesPerParticle = 5000.0;
 constexpr double kBaseBytes = 80e6;
 constexpr double kCheckpointBytesPerParticle = 640.0;
 constexpr double kSnapshotBytesPerParticle = 125.0;
-constexpr double kVtkBytesPerParticle = 70.0;
+constexpr double kVtkBytesPerParticle = 90.0;  // a .vtp frame: 88 bytes of arrays, 70 as legacy .vtk
 constexpr double kParticleStepsPerSecondOneThread = 3.0e6;
 constexpr double kThreadScaling = 0.86;  // rate ~ threads^0.86 (1.8x on 2 threads)
 // A settled bed's contacts and bonds make its step this fraction of the six-contact floor of one

@@ -329,6 +329,15 @@ Scene scene_from(const toml::value& root, const std::string& path, Schema* schem
   s.run.end_at = run.number("end_at", s.run.end_at > 0 ? s.run.end_at : s.bed.bin.length, 0.0, 1e3,
                             {"m", "tip position where the pass ends", "the bin's length"});
   s.run.vtk_every = run.number("vtk_every", s.run.vtk_every, 0.0, 1e3, {"m", "travel between VTK frames (particles and tool; 0: none)"});
+  {
+    const std::string format = run.text("vtk_format", s.run.vtk_legacy ? "legacy" : "xml",
+        {"", "VTK frames as XML PolyData (.vtp) with a .pvd time series for ParaView, or as legacy .vtk files"},
+        "\"xml\", \"legacy\"");
+    if (format != "xml" && format != "legacy")
+      Table::fail(*run.raw("vtk_format"), "key 'run.vtk_format' = \"" + format + "\" is unknown",
+                  "one of \"xml\", \"legacy\"");
+    s.run.vtk_legacy = format == "legacy";
+  }
   s.run.checkpoint_minutes = run.number("checkpoint_minutes", s.run.checkpoint_minutes, 0.0, 1e6, {"min", "wall-clock minutes between checkpoints of a pass (0: none)"});
   s.run.checkpoint_every = static_cast<int>(run.integer("checkpoint_every", s.run.checkpoint_every, 0, 1000000000, {"", "also a checkpoint every this many steps (0: none)"}));
   s.run.dt_factor = run.number("dt_factor", s.bed.dt_factor, 1e-4, 1.0,

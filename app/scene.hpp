@@ -40,6 +40,7 @@ struct RunSpec {
   double stable_to = 1.4;
   double end_at = 0.0;        // m: tip position where the pass ends (0: the bin's far end)
   double vtk_every = 0.25;    // m of travel between VTK frames (0: none)
+  bool vtk_legacy = false;    // legacy .vtk frames instead of VTK XML (.vtp with a .pvd series)
   double checkpoint_minutes = 10.0;  // wall-clock minutes between checkpoints (0: none)
   int checkpoint_every = 0;          // also every this many steps (0: none)
   double dt_factor = 0.0;            // the pass's time-step factor (0: [solver] dt_factor)

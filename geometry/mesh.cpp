@@ -50,6 +50,28 @@ void TriangleMesh::transform(const Eigen::Matrix3d& rotation, const Vec3& transl
   for (Vec3& v : vertices) v = rotation * v + translation;
 }
 
+void TriangleMesh::canonicalize() {
+  std::vector<Index> order(vertices.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = static_cast<Index>(k);
+  std::stable_sort(order.begin(), order.end(), [&](Index a, Index b) {
+    const Vec3 &u = vertices[a], &v = vertices[b];
+    return u.x() != v.x() ? u.x() < v.x() : u.y() != v.y() ? u.y() < v.y() : u.z() < v.z();
+  });
+  std::vector<Index> new_index(vertices.size());
+  std::vector<Vec3> sorted(vertices.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    new_index[order[k]] = static_cast<Index>(k);
+    sorted[k] = vertices[order[k]];
+  }
+  vertices = std::move(sorted);
+  for (auto& f : faces) {
+    for (auto& v : f) v = new_index[v];
+    // (a rotation of the corners keeps the orientation)
+    while (f[0] > f[1] || f[0] > f[2]) f = {f[1], f[2], f[0]};
+  }
+  std::sort(faces.begin(), faces.end());
+}
+
 std::size_t TriangleMesh::weld(double tolerance) {
   // Vertices closer than `tolerance` become one: a hash on a grid of that spacing, looking
   // in the neighbouring cells too so that a pair straddling a cell boundary is not missed.

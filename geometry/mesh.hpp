@@ -27,6 +27,9 @@ struct TriangleMesh {
   // (CGAL's floating-point corefinement can make one intersection point twice, a few ulps
   // apart); returns the number of faces dropped.
   std::size_t weld(double tolerance = 1e-9);
+  // Puts the vertices in (x, y, z) order and the faces in order of their corners (each face
+  // keeps its orientation): the same mesh, whatever order its maker (CGAL) left it in.
+  void canonicalize();
 };
 
 // Any failure to read, repair or accept a mesh; the message names the file when there is one.

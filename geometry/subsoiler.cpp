@@ -211,6 +211,9 @@ BuiltTool build_subsoiler(const std::string& kind, const SubsoilerParams& p) {
   }
   TriangleMesh tool = swept_bar(centre, tangent, p.s, p.N);
   for (const TriangleMesh& part : parts) tool = mesh_union(tool, part);
+  // (CGAL's union does not always leave the same order: a resumed pass drew its tool's
+  // first frame with another vertex order than an uninterrupted one)
+  tool.canonicalize();
   t.mesh = std::move(tool);
   t.mount = centre.back();
   to_tool_frame(t);

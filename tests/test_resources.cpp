@@ -67,7 +67,7 @@ TEST(Resources, TheDryRunCountsWhatThePassDoes) {
   EXPECT_NEAR(e["pass_steps"].get<double>(), steps, 0.15 * steps) << "the time step estimated without the bed";
   int frames = 0;
   for (const auto& f : fs::directory_iterator(root / "pass"))
-    frames += f.path().filename().string().rfind("particles_", 0) == 0 && f.path().extension() == ".vtk" ? 1 : 0;
+    frames += f.path().filename().string().rfind("particles_", 0) == 0 && f.path().extension() == ".vtp" ? 1 : 0;
   EXPECT_EQ(e["vtk_frames"].get<int>(), frames);
   // Once the bed is cached, the estimate says so and counts no bed steps.
   ASSERT_EQ(run("run " + scene + " --dry-run --json", root / "dry2.json"), 0);

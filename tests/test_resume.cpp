@@ -1,5 +1,5 @@
 // A run killed with SIGKILL at five random steps and resumed each time gives the same
-// force.csv, byte for byte, and the same summary.json apart from its timing fields, as an
+// force.csv and VTK series, byte for byte, and the same summary.json apart from its timing fields, as an
 // uninterrupted run; the killed runs' half-written files are cleared on resuming.
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -41,7 +41,7 @@ TEST(Resume, KilledRunResumesToTheSameBytes) {
                        << "[bed]\nheight = 0.10\nporosity = 0.40\nseed = 5\n"
                        << "[bed.making]\nexpand_steps = 1000\nsettle_ratio = 1e-3\n"
                        << "[tool]\nkind = \"T2\"\ndepth = 0.05\n"
-                       << "[run]\nvtk_every = 0\ncheckpoint_every = 300\ncheckpoint_minutes = 0\n"
+                       << "[run]\nvtk_every = 0.1\ncheckpoint_every = 300\ncheckpoint_minutes = 0\n"
                        << "[cache]\ndir = \"" << (root / "cache").string() << "\"\n";
   const std::string exe = SOILBIN_EXE;
   // The bed first, so that both runs start from the cache.
@@ -82,6 +82,14 @@ TEST(Resume, KilledRunResumesToTheSameBytes) {
   EXPECT_EQ(without_timing(nlohmann::json::parse(slurp(cut / "summary.json"))),
             without_timing(nlohmann::json::parse(slurp(root / "whole" / "summary.json"))));
   EXPECT_FALSE(fs::exists(cut / "pass.sbck")) << "a finished run removes its checkpoint";
+  // The VTK frames and their .pvd series too, frames rewritten after a kill included.
+  std::size_t frames = 0;
+  for (const auto& e : fs::directory_iterator(root / "whole"))
+    if (e.path().extension() == ".vtp" || e.path().extension() == ".pvd") {
+      ++frames;
+      EXPECT_EQ(slurp(cut / e.path().filename()), slurp(e.path())) << e.path().filename();
+    }
+  EXPECT_GE(frames, 8u);
   // Nothing left to resume now.
   EXPECT_NE(wait_for(spawn({exe, "run", scene.string(), "--quiet", "--resume", "--out", cut.string()})), 0);
   // The pass left a snapshot at mid-bin; `soilbin render` draws it in every view.
@@ -104,5 +112,5 @@ TEST(Resume, KilledRunResumesToTheSameBytes) {
   EXPECT_NE(wait_for(spawn({exe, "run", scene.string(), "--quiet", "--out", cut.string()})), 0);
   EXPECT_EQ(slurp(cut / "force.csv"), whole_csv);
   EXPECT_EQ(slurp(cut / "summary.json"), cut_summary);
-  fs::remove_all(root);
+  if (!HasFailure()) fs::remove_all(root);
 }

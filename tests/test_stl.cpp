@@ -105,3 +105,25 @@ TEST(Stl, InvalidToolMeshesAreRefusedOrRepaired) {
     EXPECT_GT(m.volume(), 0.0) << name;
   }
 }
+
+TEST(Stl, CanonicalMeshIsTheSameWhateverTheOrderItWasMadeIn) {
+  TriangleMesh box = box_mesh(Vec3(0, 0, 0), Vec3(1, 2, 3));
+  TriangleMesh shuffled = box;
+  // Vertices in reverse order, every face's corners rotated, the faces reversed.
+  const std::size_t n = box.vertices.size();
+  for (std::size_t k = 0; k < n; ++k) shuffled.vertices[k] = box.vertices[n - 1 - k];
+  for (std::size_t f = 0; f < box.faces.size(); ++f) {
+    const auto& c = box.faces[box.faces.size() - 1 - f];
+    const auto at = [&](std::size_t i) { return static_cast<Index>(n - 1 - c[i]); };
+    shuffled.faces[f] = {at(1), at(2), at(0)};
+  }
+  ASSERT_NE(shuffled.vertices, box.vertices);
+  box.canonicalize();
+  shuffled.canonicalize();
+  EXPECT_EQ(shuffled.vertices, box.vertices);
+  EXPECT_EQ(shuffled.faces, box.faces);
+  EXPECT_NEAR(box.volume(), 6.0, 1e-12) << "the faces keep their outward orientation";
+  for (std::size_t k = 1; k < n; ++k)
+    EXPECT_TRUE(std::lexicographical_compare(box.vertices[k - 1].data(), box.vertices[k - 1].data() + 3,
+                                             box.vertices[k].data(), box.vertices[k].data() + 3));
+}
