@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/bed_cache.hpp"
+#include "app/bed_export.hpp"
 #include "app/commands.hpp"
 #include "app/scene.hpp"
 #include "sim/bed_builder.hpp"
@@ -26,6 +27,8 @@ int run_bed_command(const BedOptions& o) {
   if (threads > 0) omp_set_num_threads(threads);
 
   check_requested_time_step(scene);
+  // (a bad file name or format is refused before any work)
+  const BedFormat format = o.export_file.empty() ? BedFormat::csv : bed_format(o.export_file, o.format);
   if (o.dry_run) {
     const ResourceEstimate e = estimate_resources(scene, false, threads, scene.cache_dir);
     std::printf("%s", o.json ? estimate_json(e).c_str() : describe_estimate(scene, e).c_str());
@@ -65,6 +68,12 @@ int run_bed_command(const BedOptions& o) {
   const std::string out = o.out.empty() ? (fs::path("output") / fs::path(o.scene).parent_path().filename()).string() +
                                               "-" + fs::path(o.scene).stem().string()
                                         : o.out;
+  std::vector<std::string> exported;
+  if (!o.export_file.empty()) {
+    if (fs::path(o.export_file).has_parent_path()) fs::create_directories(fs::path(o.export_file).parent_path());
+    exported = export_bed(o.export_file, format, data, scene.bed.bin, scene.bed.height);
+    j["exported"] = exported;
+  }
   fs::create_directories(out);
   write_file_atomically((fs::path(out) / "summary.json").string(), j.dump(2) + "\n");
   if (o.json) {
@@ -75,6 +84,7 @@ int run_bed_command(const BedOptions& o) {
                 report.coordination, report.bonds);
     std::printf("dt %.4g s, %llu steps to build, %.1f s wall, summary in %s/summary.json\n", model.dt,
                 static_cast<unsigned long long>(report.steps), wall_seconds, out.c_str());
+    for (const std::string& f : exported) std::printf("exported %s\n", f.c_str());
   }
   return 0;
 }

@@ -14,6 +14,8 @@ struct BedOptions {
   bool rebuild = false;  // ignore the cache
   bool quiet = false;
   bool dry_run = false;  // print what it would need (particles, memory, disk, time) and stop
+  std::string export_file;  // write the settled bed here (app/bed_export.hpp)
+  std::string format;       // its format: "csv", "liggghts", or empty (from the extension)
 };
 
 int run_bed_command(const BedOptions& options);

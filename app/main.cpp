@@ -41,6 +41,11 @@ int main(int argc, char** argv) {
   bed_cmd->add_flag("--rebuild", bed.rebuild, "build the bed even if a cached one exists");
   bed_cmd->add_flag("--quiet", bed.quiet, "no progress output");
   bed_cmd->add_flag("--dry-run", bed.dry_run, "print what the bed would need (particles, memory, disk, time) and stop");
+  bed_cmd->add_option("--export", bed.export_file,
+                      "write the settled bed to this file: CSV (.csv, with .bonds.csv and .contacts.csv beside it) or a "
+                      "LIGGGHTS data file (.data, .lmp, .liggghts)");
+  bed_cmd->add_option("--format", bed.format, "the export's format when its extension does not say")
+      ->check(CLI::IsMember({"csv", "liggghts"}));
 
   soilbin::ToolOptions tool;
   CLI::App* tool_cmd = app.add_subcommand("tool", "build the scene's tool, check it, and write it as STL");

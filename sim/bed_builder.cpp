@@ -119,7 +119,10 @@ std::string bed_cache_text(const BedSpec& s, const Model& m) {
     << "bond=" << m.bond.kn << "," << m.bond.ks << "," << m.bond.normal_strength << ","
     << m.bond.shear_strength << "," << m.bond.radius_multiplier << "\n"
     // (Not the skin, nor partial or full list builds: they leave the bed the same to the bit.)
-    << "reorder=" << m.reorder_every_steps << "\n";
+    << "reorder=" << m.reorder_every_steps << "\n"
+    // (Beds of mixed sizes made before radii followed the reordering gave a particle another's
+    // radius; equal sizes were never touched, and their keys stay.)
+    << (s.diameter_spread > 0.0 ? "radii_by_id=1\n" : "");
   for (const Wall& w : m.walls)
     o << "wall=" << w.name << "," << w.normal.x() << "," << w.normal.y() << "," << w.normal.z() << ","
       << w.offset << "," << w.kn << "," << w.ks << "," << w.friction << "," << w.enabled << "\n";
@@ -190,7 +193,8 @@ BedReport build_bed(const BedSpec& spec, Model& model, Data& d, const BedProgres
   report.dt = expand.dt;
   for (std::uint64_t s = 1; s <= spec.expand_steps; ++s) {
     const double scale = start_scale + (1.0 - start_scale) * static_cast<double>(s) / spec.expand_steps;
-    for (std::size_t k = 0; k < n; ++k) p.radius[k] = radii[k] * scale;
+    // (by id: the steps reorder the particles, and a radius must stay with its particle's mass)
+    for (std::size_t k = 0; k < n; ++k) p.radius[k] = radii[p.id[k]] * scale;
     step(expand, d);
     ++report.steps;
     if (progress && (s % spec.check_every == 0 || s == spec.expand_steps))

@@ -21,6 +21,7 @@ add_executable(soilbin_tests
   test_scene.cpp
   test_vtk.cpp
   test_vtk_xml.cpp
+  test_bed_export.cpp
   test_resume.cpp
   test_disk_full.cpp
   test_regression.cpp

@@ -42,3 +42,19 @@ TEST(Bed, RandomNotLatticeAndBonded) {
   EXPECT_LE(r.top, spec.height + 0.5 * spec.diameter * 1.1 + 1e-3);
   EXPECT_GT(r.dt, 0.0);
 }
+
+TEST(Bed, EverySphereOfAMixedBedKeepsTheMassOfItsOwnRadius) {
+  // Diameters spread by 10 %: the builder reorders the spheres while it grows them, and each
+  // must end with the radius its mass was made for (density 2760 kg/m3).
+  const SmallBed bed = quick_small_bed(1000);
+  const Particles& p = bed.data.particles;
+  const double density = small_bed_spec().material.density;
+  double smallest = 1.0, largest = 0.0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    EXPECT_NEAR(p.mass(static_cast<Index>(k)), sphere_mass(p.radius[k], density), 1e-9 * sphere_mass(p.radius[k], density))
+        << "sphere " << k << " (id " << p.id[k] << ")";
+    smallest = std::min(smallest, p.radius[k]);
+    largest = std::max(largest, p.radius[k]);
+  }
+  EXPECT_GT(largest / smallest, 1.15) << "a bed of mixed sizes";
+}

@@ -30,7 +30,11 @@ void expect_matches_reference(Scene scene, const std::string& name, double least
   const std::string reference_file = std::string(SOILBIN_REFERENCES) + "/" + name + ".json";
   if (std::getenv("SOILBIN_UPDATE_REFERENCES")) {
     nlohmann::ordered_json j;
-    j["scene"] = scene.file.substr(scene.file.find("/scenes/") != std::string::npos ? scene.file.find("/scenes/") + 1 : 0);
+    // (the scene's path from the repository's root: nothing of this machine's in the file)
+    std::size_t root_end = 0;
+    for (const char* top : {"/scenes/", "/tests/"})
+      if (scene.file.find(top) != std::string::npos) root_end = scene.file.find(top) + 1;
+    j["scene"] = scene.file.substr(root_end);
     j["draft_mean"] = r.draft_mean;
     j["draft_std"] = r.draft_std;
     j["vertical_mean"] = r.vertical_mean;
