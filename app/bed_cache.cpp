@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "app/bed_import.hpp"
 #include "app/progress.hpp"
 #include "sim/checkpoint.hpp"
 #include "sim/hash.hpp"
@@ -24,10 +25,17 @@ Model bed_model(const Model& model) {
   return m;
 }
 
+// What keys the cached bed: all that made it, and a read bed's file contents.
+std::string bed_key_text(const Scene& scene, const Model& bed_model) {
+  std::string text = bed_cache_text(scene.bed, bed_model);
+  if (!scene.bed_from.empty()) text += "from=" + hex64(fnv1a(bed_file_contents(scene.bed_from))) + "\n";
+  return text;
+}
+
 }  // namespace
 
 std::string bed_cache_file(const Scene& scene) {
-  const std::uint64_t key = fnv1a(bed_cache_text(scene.bed, bed_model(scene.model)));
+  const std::uint64_t key = fnv1a(bed_key_text(scene, bed_model(scene.model)));
   return (fs::path(scene.cache_dir) / ("bed-" + hex64(key) + ".sbck")).string();
 }
 
@@ -57,7 +65,7 @@ ObtainedBed obtain_bed(const Scene& scene, const Model& model, bool rebuild, boo
   refuse_what_cannot_fit(scene, estimate_resources(scene, false, 1, scene.cache_dir));
   ObtainedBed bed;
   Model m = bed_model(model);
-  const std::string key_text = bed_cache_text(scene.bed, m);
+  const std::string key_text = bed_key_text(scene, m);
   const std::uint64_t key = fnv1a(key_text);
   fs::create_directories(scene.cache_dir);
   bed.cache_file = bed_cache_file(scene);
@@ -66,6 +74,16 @@ ObtainedBed obtain_bed(const Scene& scene, const Model& model, bool rebuild, boo
     update_neighbors(m, bed.data);
     bed.report = describe_bed(scene.bed, m, bed.data);
     bed.cached = true;
+    return bed;
+  }
+  if (!scene.bed_from.empty()) {
+    // Read, checked and cached; then taken from the cache like any cached bed, so that a pass
+    // starts from the same state whether the file was read just now or before.
+    save_checkpoint(bed.cache_file, import_bed(scene.bed_from, scene.bed, m), key);
+    write_file_atomically(bed.cache_file.substr(0, bed.cache_file.size() - 5) + ".txt", key_text);
+    bed.data = load_checkpoint(bed.cache_file, key);
+    update_neighbors(m, bed.data);
+    bed.report = describe_bed(scene.bed, m, bed.data);
     return bed;
   }
   Progress progress(quiet);

@@ -79,12 +79,18 @@ ResourceEstimate estimate_resources(const Scene& s, bool with_pass, int threads,
   e.particles = s.bed.particles > 0
                     ? s.bed.particles
                     : static_cast<std::size_t>((1.0 - s.bed.porosity) * s.bed.bin.length * s.bed.bin.width * s.bed.height / sphere);
+  if (!s.bed_from.empty()) {  // a bed read from a file: its rows, and no steps to make it
+    std::ifstream in(s.bed_from);
+    std::size_t rows = 0;
+    for (std::string line; std::getline(in, line);) rows += !line.empty();
+    e.particles = rows > 0 ? rows - 1 : 0;
+  }
   const double n = static_cast<double>(e.particles);
   e.bed_cached = fs::exists(bed_cache_file(s));
   e.memory_bytes = kBaseBytes + kBytesPerParticle * n;
   e.memory_available = memory_available();
   e.dt = time_step(s, s.bed.dt_factor);
-  if (!e.bed_cached) {
+  if (!e.bed_cached && s.bed_from.empty()) {
     const auto settle = static_cast<std::uint64_t>(std::ceil(kTypicalSettleSeconds / e.dt));
     e.bed_steps = s.bed.expand_steps + std::min<std::uint64_t>(settle, 2 * s.bed.max_settle_steps);
   }

@@ -190,6 +190,12 @@ Scene scene_from(const toml::value& root, const std::string& path, Schema* schem
   s.bed.seed = static_cast<std::uint64_t>(bed.integer("seed", s.bed.seed, 0, std::numeric_limits<long long>::max(), {"", "random seed of the fill"}));
   s.bed.bonds = bed.boolean("bonds", s.bed.bonds, {"", "install parallel bonds after settling"});
   s.bed.bond_gap = bed.number("bond_gap", s.bed.bond_gap, 0.0, 1.0, {"m", "bond the pairs whose gap is at most this"});
+  s.bed_from = bed.text("from", s.bed_from,
+      {"", "a bed exported by `soilbin bed --export` (CSV) to read instead of building one (relative to the scene file); docs/scenes.md", "none: build"});
+  if (!s.bed_from.empty() && s.bed_from[0] != '/') {
+    const std::string dir = path.find('/') == std::string::npos ? "." : path.substr(0, path.rfind('/'));
+    s.bed_from = dir + "/" + s.bed_from;
+  }
   Table making = bed.table("making");
   s.bed.start_fraction = making.number("start_fraction", s.bed.start_fraction, 0.01, 0.30, {"", "solid fraction of the random fill before radius expansion"});
   s.bed.expand_steps = static_cast<std::uint64_t>(making.integer("expand_steps", s.bed.expand_steps, 1, 100000000, {"", "steps of the frictionless radius expansion"}));

@@ -67,6 +67,7 @@ struct Scene {
                              // checkpoint and a sweep case are tied to (comments and layout are not)
   std::string name;
   BedSpec bed;
+  std::string bed_from;      // [bed] from: a bed file to read instead of building one (app/bed_import.hpp)
   Model model;               // damping, bonds, walls, lists; dt chosen later
   double dt_requested = 0.0; // 0: dt_factor x stability limit
   int threads = 0;           // 0: OpenMP's default

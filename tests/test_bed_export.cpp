@@ -1,4 +1,4 @@
-// Bed export: the CSV files read back to the very doubles of the bed, with its intact bonds
+// Bed export and import: the CSV files read back to the very doubles of the bed, with its intact bonds
 // and its contacts' springs; the LIGGGHTS data file has the sections and counts read_data
 // expects; `soilbin bed --export` writes them, and refuses a name it cannot place.
 #include <gtest/gtest.h>
@@ -159,5 +159,77 @@ TEST(BedExport, TheCommandWritesTheFilesAndRefusesAnUnknownExtension) {
   for (const char* f : {"x/bed.csv", "x/bed.bonds.csv", "x/bed.contacts.csv"}) EXPECT_TRUE(fs::exists(root / f)) << f;
   ASSERT_EQ(bed({"--export", (root / "bed.txt").string(), "--format", "liggghts"}), 0) << soilbin::testing::slurp(log);
   EXPECT_EQ(soilbin::testing::slurp(root / "bed.txt").rfind("soilbin bed: ", 0), 0u);
+  fs::remove_all(root);
+}
+
+TEST(BedImport, AnExportedBedReadBackGivesTheSamePassToTheBit) {
+  const fs::path root = fs::temp_directory_path() / "soilbin_bed_import";
+  fs::remove_all(root);
+  fs::create_directories(root);
+  soilbin::testing::write_tiny_scene(root / "built.toml", root / "cache");
+  const std::string exe = SOILBIN_EXE, log = (root / "log.txt").string();
+  auto run = [&](std::vector<std::string> args) {
+    args.insert(args.begin(), exe);
+    return soilbin::testing::wait_for(soilbin::testing::spawn(args, 0, log));
+  };
+  ASSERT_EQ(run({"bed", (root / "built.toml").string(), "--quiet", "--out", (root / "bed").string(), "--export",
+                 (root / "beds" / "bed.csv").string()}), 0) << soilbin::testing::slurp(log);
+  // The same scene reading the bed instead of building it (the path relative to the scene).
+  std::string scene = soilbin::testing::slurp(root / "built.toml");
+  scene.replace(scene.find("[bed]\n"), 6, "[bed]\nfrom = \"beds/bed.csv\"\n");
+  std::ofstream(root / "read.toml") << scene;
+  for (const char* name : {"built", "read"})
+    ASSERT_EQ(run({"run", (root / (std::string(name) + ".toml")).string(), "--quiet", "--threads", "2", "--out",
+                   (root / name).string()}), 0) << soilbin::testing::slurp(log);
+  const std::string built = soilbin::testing::slurp(root / "built" / "force.csv");
+  EXPECT_GT(built.size(), 1000u);
+  EXPECT_EQ(soilbin::testing::slurp(root / "read" / "force.csv"), built);
+  // Without its bonds and contacts files, the scene's rule bonds it again: a pass still runs.
+  fs::remove(root / "beds" / "bed.bonds.csv");
+  fs::remove(root / "beds" / "bed.contacts.csv");
+  ASSERT_EQ(run({"bed", (root / "read.toml").string(), "--quiet", "--json", "--out", (root / "bed2").string()}), 0)
+      << soilbin::testing::slurp(log);
+  const std::string summary = soilbin::testing::slurp(root / "bed2" / "summary.json");
+  EXPECT_NE(summary.find("\"cached\": false"), std::string::npos) << "other files, another cached bed";
+  EXPECT_EQ(summary.find("\"bonds\": 0,"), std::string::npos) << summary;
+  fs::remove_all(root);
+}
+
+TEST(BedImport, BadBedFilesAreRefusedNamingTheLine) {
+  const fs::path root = fs::temp_directory_path() / "soilbin_bed_import_bad";
+  fs::remove_all(root);
+  fs::create_directories(root);
+  std::ofstream(root / "scene.toml") << "[bin]\nlength = 0.30\nwidth = 0.20\n[bed]\nheight = 0.10\nfrom = \"bad.csv\"\n"
+                                     << "[cache]\ndir = \"" << (root / "cache").string() << "\"\n";
+  const std::string header = "id,x,y,z,radius,vx,vy,vz,wx,wy,wz\n", ok = "0,0.1,0,0.05,0.01,0,0,0,0,0,0\n";
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {header + ok + "1,0.15,0,0.05,0.01,0,0,0,0,0\n", "bad.csv:3: 10 columns where the header has 11"},
+      {"id,x,y,z\n" + ok, "bad.csv:1: the header 'id,x,y,z' is not"},
+      {header + ok + "1,nan,0,0.05,0.01,0,0,0,0,0,0\n", "bad.csv:3: column 'x' = 'nan' is not a finite number"},
+      {header + "0,0.1,0,0.05,-0.01,0,0,0,0,0,0\n", "bad.csv:2: radius -0.01 is not above zero"},
+      {header + ok + "1,0.105,0,0.05,0.01,0,0,0,0,0,0\n", "bad.csv:2: the sphere overlaps the one on line 3 by 15"},
+      {header + ok + "1,0.5,0,0.05,0.01,0,0,0,0,0,0\n", "bad.csv:3: sphere 1 at (0.5, 0, 0.05) is outside the bin"},
+      {header + ok + "0,0.2,0,0.05,0.01,0,0,0,0,0,0\n", "bad.csv:3: id 0 again (first on line 2)"},
+  };
+  const std::string exe = SOILBIN_EXE, log = (root / "log.txt").string();
+  for (const auto& [text, message] : cases) {
+    std::ofstream(root / "bad.csv") << text;
+    EXPECT_NE(soilbin::testing::wait_for(soilbin::testing::spawn(
+                  {exe, "bed", (root / "scene.toml").string(), "--quiet", "--out", (root / "bed").string()}, 0, log)), 0)
+        << message;
+    EXPECT_NE(soilbin::testing::slurp(log).find(message), std::string::npos)
+        << "expected '" << message << "' in: " << soilbin::testing::slurp(log);
+  }
+  // A bond to a sphere the bed does not have.
+  std::ofstream(root / "bad.csv") << header << ok << "1,0.2,0,0.05,0.01,0,0,0,0,0,0\n";
+  std::ofstream(root / "bad.bonds.csv") << "id_i,id_j\n0,7\n";
+  EXPECT_NE(soilbin::testing::wait_for(soilbin::testing::spawn(
+                {exe, "bed", (root / "scene.toml").string(), "--quiet", "--out", (root / "bed").string()}, 0, log)), 0);
+  EXPECT_NE(soilbin::testing::slurp(log).find("bad.bonds.csv:2: bond to sphere 7, which is not in the bed"),
+            std::string::npos) << soilbin::testing::slurp(log);
+  bool cached = false;
+  if (fs::exists(root / "cache"))
+    for (const auto& e : fs::directory_iterator(root / "cache")) cached |= e.path().extension() == ".sbck";
+  EXPECT_FALSE(cached) << "nothing cached from a refused file";
   fs::remove_all(root);
 }

@@ -1,0 +1,23 @@
+#pragma once
+// A bed read from a file instead of built (`[bed] from`): the CSV files `soilbin bed --export`
+// writes. Each sphere takes the scene's material; the bonds and contact springs come from the
+// files beside it when they are there, else the scene's rule bonds the bed.
+#include <string>
+
+#include "sim/bed_builder.hpp"
+#include "sim/world.hpp"
+
+namespace soilbin {
+
+// The bytes of the bed's files (the particles, and the bonds and contacts files if present),
+// which key the cache.
+std::string bed_file_contents(const std::string& path);
+
+// Reads and checks the bed: a missing or extra column, a number that is not finite, a radius
+// not above zero, a repeated id, a sphere whose centre is outside the bin, two spheres
+// overlapping by more than half the smaller radius, a bond or contact naming an unknown sphere
+// or spheres that do not touch, are refused with the file, the line and the reason, before any
+// step. Spheres above the bed height are trimmed. `model` holds the walls, damping and bonds.
+Data import_bed(const std::string& path, const BedSpec& spec, const Model& model);
+
+}  // namespace soilbin
