@@ -28,11 +28,6 @@ std::string row(std::initializer_list<double> values) {
   return out + "\n";
 }
 
-std::string sibling(const std::string& path, const std::string& suffix) {
-  const fs::path p(path);
-  return (p.parent_path() / (p.stem().string() + suffix)).string();
-}
-
 std::vector<std::string> export_csv(const std::string& path, const Data& d) {
   const Particles& p = d.particles;
   std::string particles = "id,x,y,z,radius,vx,vy,vz,wx,wy,wz\n";
@@ -59,7 +54,7 @@ std::vector<std::string> export_csv(const std::string& path, const Data& d) {
     contacts += "wall," + std::to_string(p.id[wc.particle[k]]) + "," + std::to_string(wc.wall[k]) + "," +
                 row({wc.shear[k].x(), wc.shear[k].y(), wc.shear[k].z(), wc.normal_force[k]});
   }
-  const std::vector<std::string> files{path, sibling(path, ".bonds.csv"), sibling(path, ".contacts.csv")};
+  const std::vector<std::string> files{path, bed_bonds_file(path), bed_contacts_file(path)};
   write_file_atomically(files[0], particles);
   write_file_atomically(files[1], bonds);
   write_file_atomically(files[2], contacts);
@@ -93,6 +88,16 @@ std::vector<std::string> export_liggghts(const std::string& path, const Data& d,
 }
 
 }  // namespace
+
+std::string bed_bonds_file(const std::string& path) {
+  const fs::path p(path);
+  return (p.parent_path() / (p.stem().string() + ".bonds.csv")).string();
+}
+
+std::string bed_contacts_file(const std::string& path) {
+  const fs::path p(path);
+  return (p.parent_path() / (p.stem().string() + ".contacts.csv")).string();
+}
 
 BedFormat bed_format(const std::string& path, const std::string& format) {
   if (format == "csv") return BedFormat::csv;

@@ -11,6 +11,10 @@ namespace soilbin {
 
 enum class BedFormat { csv, liggghts };
 
+// The files beside a CSV bed FILE: its bonds and its contact springs.
+std::string bed_bonds_file(const std::string& path);
+std::string bed_contacts_file(const std::string& path);
+
 // The format `format` names ("csv", "liggghts"), or if it is empty the one the file's
 // extension implies (.csv; .data, .lmp, .liggghts); throws naming the file otherwise.
 BedFormat bed_format(const std::string& path, const std::string& format);

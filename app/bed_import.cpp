@@ -1,5 +1,7 @@
 #include "app/bed_import.hpp"
 
+#include "app/bed_export.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -16,11 +18,6 @@ namespace soilbin {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string sibling(const std::string& path, const std::string& suffix) {
-  const fs::path p(path);
-  return (p.parent_path() / (p.stem().string() + suffix)).string();
-}
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -184,10 +181,8 @@ void read_contacts(const std::string& file, const std::unordered_map<Index, Inde
 std::string bed_file_contents(const std::string& path) {
   if (!fs::exists(path)) throw std::runtime_error(path + ": no such bed file ([bed] from)");
   std::string text = slurp(path);
-  for (const char* suffix : {".bonds.csv", ".contacts.csv"}) {
-    const std::string f = sibling(path, suffix);
-    text += std::string("\n--- ") + suffix + "\n" + (fs::exists(f) ? slurp(f) : "(none)");
-  }
+  for (const std::string& f : {bed_bonds_file(path), bed_contacts_file(path)})
+    text += "\n--- " + fs::path(f).filename().string() + "\n" + (fs::exists(f) ? slurp(f) : "(none)");
   return text;
 }
 
@@ -201,7 +196,7 @@ Data import_bed(const std::string& path, const BedSpec& spec, const Model& model
   lists.reorder_every_steps = 0;  // (the file's order is the bed's: kept)
   update_neighbors(lists, d);
   check_overlaps(path, d, line_of);
-  const std::string bonds = sibling(path, ".bonds.csv"), contacts = sibling(path, ".contacts.csv");
+  const std::string bonds = bed_bonds_file(path), contacts = bed_contacts_file(path);
   if (fs::exists(bonds)) {
     read_bonds(bonds, index_of, d);
     update_neighbors(lists, d);

@@ -175,12 +175,16 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, Fold
   // As XML, each frame joins particles.pvd and tool.pvd, the time series ParaView opens; a
   // resumed pass keeps the frames listed up to its checkpoint and rewrites the later ones.
   std::vector<SeriesFrame> particle_frames, tool_frames;
-  if (resume && !scene.run.vtk_legacy)
-    for (auto* frames : {&particle_frames, &tool_frames}) {
-      *frames = read_pvd((fs::path(out) / (frames == &particle_frames ? "particles.pvd" : "tool.pvd")).string());
-      frames->erase(std::remove_if(frames->begin(), frames->end(), [&](const SeriesFrame& f) { return f.time > d.time; }),
-                    frames->end());
-    }
+  auto frames_so_far = [&](const char* series) {  // (a resumed pass's, up to its checkpoint)
+    std::vector<SeriesFrame> frames = read_pvd((fs::path(out) / series).string());
+    frames.erase(std::remove_if(frames.begin(), frames.end(), [&](const SeriesFrame& f) { return f.time > d.time; }),
+                 frames.end());
+    return frames;
+  };
+  if (resume && !scene.run.vtk_legacy) {
+    particle_frames = frames_so_far("particles.pvd");
+    tool_frames = frames_so_far("tool.pvd");
+  }
   auto write_vtk = [&](double tip) {
     char name[64];
     std::snprintf(name, sizeof name, "%s%05ld", tip < 0 ? "m" : "", std::lround(std::abs(tip) * 1000));

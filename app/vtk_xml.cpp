@@ -132,19 +132,10 @@ std::vector<std::int32_t> contact_counts(const Data& d) {
 
 // Bonds of the start that are broken now, per particle.
 std::vector<std::int32_t> broken_counts(const Data& d, const std::vector<std::array<Index, 2>>& at_start) {
-  const Particles& p = d.particles;
-  std::vector<std::int32_t> count(p.size(), 0);
-  if (at_start.empty()) return count;
-  const std::vector<std::array<Index, 2>> now = bond_ids(d);
-  Index max_id = 0;
-  for (Index id : p.id) max_id = std::max(max_id, id);
-  constexpr Index none = std::numeric_limits<Index>::max();
-  std::vector<Index> index_of(static_cast<std::size_t>(max_id) + 1, none);
-  for (std::size_t k = 0; k < p.size(); ++k) index_of[p.id[k]] = static_cast<Index>(k);
-  for (const auto& b : at_start) {
-    if (std::binary_search(now.begin(), now.end(), b)) continue;
-    for (Index id : b)
-      if (id <= max_id && index_of[id] != none) ++count[index_of[id]];
+  std::vector<std::int32_t> count(d.particles.size(), 0);
+  for (const auto& b : broken_bonds(d, at_start)) {
+    ++count[b[0]];
+    ++count[b[1]];
   }
   return count;
 }

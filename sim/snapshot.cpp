@@ -29,6 +29,26 @@ std::vector<std::array<Index, 2>> bond_ids(const Data& d) {
   return out;
 }
 
+std::vector<std::array<Index, 2>> broken_bonds(const Data& d, const std::vector<std::array<Index, 2>>& at_start) {
+  std::vector<std::array<Index, 2>> out;
+  if (at_start.empty()) return out;
+  const Particles& p = d.particles;
+  const std::vector<std::array<Index, 2>> now = bond_ids(d);
+  Index max_id = 0;
+  for (Index id : p.id) max_id = std::max(max_id, id);
+  constexpr Index none = std::numeric_limits<Index>::max();
+  std::vector<Index> index_of(static_cast<std::size_t>(max_id) + 1, none);
+  for (std::size_t k = 0; k < p.size(); ++k) index_of[p.id[k]] = static_cast<Index>(k);
+  for (const auto& b : at_start) {
+    if (std::binary_search(now.begin(), now.end(), b)) continue;
+    if (b[0] > max_id || b[1] > max_id) continue;
+    const Index i = index_of[b[0]], j = index_of[b[1]];
+    if (i == none || j == none) continue;
+    out.push_back({i, j});
+  }
+  return out;
+}
+
 Snapshot take_snapshot(const Data& d, const TriangleMesh& placed_tool,
                        const std::vector<std::array<Index, 2>>* bonds_at_start) {
   Snapshot s;
@@ -45,20 +65,7 @@ Snapshot take_snapshot(const Data& d, const TriangleMesh& placed_tool,
     const std::int32_t b = d.pairs.bond[k];
     s.link_bonded.push_back(b >= 0 && d.bonds.intact[static_cast<std::size_t>(b)] ? 1 : 0);
   }
-  if (bonds_at_start && !bonds_at_start->empty()) {
-    const std::vector<std::array<Index, 2>> now = bond_ids(d);
-    Index max_id = 0;
-    for (Index id : p.id) max_id = std::max(max_id, id);
-    std::vector<Index> index_of(static_cast<std::size_t>(max_id) + 1, std::numeric_limits<Index>::max());
-    for (std::size_t k = 0; k < p.size(); ++k) index_of[p.id[k]] = static_cast<Index>(k);
-    for (const auto& b : *bonds_at_start) {
-      if (std::binary_search(now.begin(), now.end(), b)) continue;
-      if (b[0] > max_id || b[1] > max_id) continue;
-      const Index i = index_of[b[0]], j = index_of[b[1]];
-      if (i == std::numeric_limits<Index>::max() || j == std::numeric_limits<Index>::max()) continue;
-      s.broken_bond.push_back({i, j});
-    }
-  }
+  if (bonds_at_start) s.broken_bond = broken_bonds(d, *bonds_at_start);
   s.tool = placed_tool;
   if (!d.tools.empty() && !placed_tool.faces.empty()) {
     const ToolState& t = d.tools[0];

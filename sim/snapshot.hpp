@@ -49,6 +49,10 @@ Snapshot take_snapshot(const Data& data, const TriangleMesh& placed_tool,
 // The intact bonds of `data` as pairs of particle ids (smaller first), sorted.
 std::vector<std::array<Index, 2>> bond_ids(const Data& data);
 
+// The bonds of `bonds_at_start` (as bond_ids gave them) that are no longer intact, as pairs of
+// particle indices of `data` (bonds of particles no longer there are left out).
+std::vector<std::array<Index, 2>> broken_bonds(const Data& data, const std::vector<std::array<Index, 2>>& bonds_at_start);
+
 // Atomic write; the reader refuses (naming the file) a truncated, corrupt or foreign file.
 void save_snapshot(const std::string& path, const Snapshot& snapshot);
 Snapshot load_snapshot(const std::string& path);
