@@ -74,13 +74,13 @@ std::vector<std::string> export_liggghts(const std::string& path, const Data& d,
     const double r = p.radius[k];
     const double density = p.inv_mass[k] > 0.0 ? 1.0 / p.inv_mass[k] / (4.0 / 3.0 * kPi * r * r * r) : 0.0;
     const Vec3& x = p.position[k];
-    out += std::to_string(k + 1) + " 1 " + num(2.0 * r) + " " + num(density) + " " + num(x.x()) + " " + num(x.y()) +
+    out += std::to_string(p.id[k] + 1) + " 1 " + num(2.0 * r) + " " + num(density) + " " + num(x.x()) + " " + num(x.y()) +
            " " + num(x.z()) + "\n";
   }
   out += "\nVelocities\n\n";
   for (std::size_t k = 0; k < p.size(); ++k) {
     const Vec3 &v = p.velocity[k], &w = p.spin[k];
-    out += std::to_string(k + 1) + " " + num(v.x()) + " " + num(v.y()) + " " + num(v.z()) + " " + num(w.x()) + " " +
+    out += std::to_string(p.id[k] + 1) + " " + num(v.x()) + " " + num(v.y()) + " " + num(v.z()) + " " + num(w.x()) + " " +
            num(w.y()) + " " + num(w.z()) + "\n";
   }
   write_file_atomically(path, out);

@@ -24,7 +24,8 @@ BedFormat bed_format(const std::string& path, const std::string& format);
 //            storage order), FILE's stem + ".bonds.csv" (the intact bonds, by particle id) and
 //            + ".contacts.csv" (each particle pair's and wall contact's shear spring and normal
 //            force: what a pass inherits from the bed), every number to 17 digits;
-//  liggghts: a read_data file for atom_style granular (Atoms: id type diameter density x y z;
+//  liggghts: a read_data file for atom_style granular (Atoms: id type diameter density x y z,
+//            the atom id the particle's id + 1, as LIGGGHTS counts from 1;
 //            Velocities: id vx vy vz wx wy wz), the box the bin's; bonds and contact history
 //            have no place in it.
 std::vector<std::string> export_bed(const std::string& path, BedFormat format, const Data& data, const BinSpec& bin,

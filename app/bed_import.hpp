@@ -1,7 +1,8 @@
 #pragma once
-// A bed read from a file instead of built (`[bed] from`): the CSV files `soilbin bed --export`
-// writes. Each sphere takes the scene's material; the bonds and contact springs come from the
-// files beside it when they are there, else the scene's rule bonds the bed.
+// A bed read from a file instead of built (`[bed] from`): soilbin's CSV export, a LIGGGHTS data
+// file or text dump (app/bed_file.hpp). Each sphere takes the scene's material; the bonds come
+// from the file (a data file's Bonds) or the bonds file beside it, else the scene's rule bonds
+// the bed; contact springs from the contacts file beside it.
 #include <string>
 
 #include "sim/bed_builder.hpp"

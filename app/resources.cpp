@@ -1,5 +1,7 @@
 #include "app/resources.hpp"
 
+#include "app/bed_file.hpp"
+
 #include <omp.h>
 
 #include <cmath>
@@ -80,10 +82,7 @@ ResourceEstimate estimate_resources(const Scene& s, bool with_pass, int threads,
                     ? s.bed.particles
                     : static_cast<std::size_t>((1.0 - s.bed.porosity) * s.bed.bin.length * s.bed.bin.width * s.bed.height / sphere);
   if (!s.bed_from.empty()) {  // a bed read from a file: its rows, and no steps to make it
-    std::ifstream in(s.bed_from);
-    std::size_t rows = 0;
-    for (std::string line; std::getline(in, line);) rows += !line.empty();
-    e.particles = rows > 0 ? rows - 1 : 0;
+    e.particles = read_bed_file(s.bed_from).spheres.size();
   }
   const double n = static_cast<double>(e.particles);
   e.bed_cached = fs::exists(bed_cache_file(s));

@@ -191,7 +191,7 @@ Scene scene_from(const toml::value& root, const std::string& path, Schema* schem
   s.bed.bonds = bed.boolean("bonds", s.bed.bonds, {"", "install parallel bonds after settling"});
   s.bed.bond_gap = bed.number("bond_gap", s.bed.bond_gap, 0.0, 1.0, {"m", "bond the pairs whose gap is at most this"});
   s.bed_from = bed.text("from", s.bed_from,
-      {"", "a bed exported by `soilbin bed --export` (CSV) to read instead of building one (relative to the scene file); docs/scenes.md", "none: build"});
+      {"", "a bed file to read instead of building one (relative to the scene file): `soilbin bed --export` CSV, a LIGGGHTS data file or text dump; docs/scenes.md", "none: build"});
   if (!s.bed_from.empty() && s.bed_from[0] != '/') {
     const std::string dir = path.find('/') == std::string::npos ? "." : path.substr(0, path.rfind('/'));
     s.bed_from = dir + "/" + s.bed_from;

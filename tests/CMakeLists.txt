@@ -22,6 +22,7 @@ add_executable(soilbin_tests
   test_vtk.cpp
   test_vtk_xml.cpp
   test_bed_export.cpp
+  test_bed_formats.cpp
   test_resume.cpp
   test_disk_full.cpp
   test_regression.cpp

@@ -124,7 +124,7 @@ TEST(BedExport, LiggghtsDataFileHasItsSectionsAndCounts) {
     long id, type;
     double diameter, density, x[3];
     ASSERT_TRUE(atom >> id >> type >> diameter >> density >> x[0] >> x[1] >> x[2]) << lines[atoms + 2 + k];
-    EXPECT_EQ(id, static_cast<long>(k + 1));
+    EXPECT_EQ(id, static_cast<long>(d.particles.id[k] + 1)) << "LIGGGHTS counts from 1";
     EXPECT_EQ(type, 1);
     EXPECT_EQ(diameter, 2.0 * d.particles.radius[k]);
     EXPECT_NEAR(density, 2760.0, 1e-9);

@@ -1,0 +1,163 @@
+// Beds from other codes: a LIGGGHTS data file (with or without a Bonds section) and a LIGGGHTS
+// text dump read to the very doubles of the bed they were written from, giving the same bed as
+// soilbin's own CSV; malformed files refused naming the line.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "app/bed_export.hpp"
+#include "app/bed_file.hpp"
+#include "app/bed_import.hpp"
+#include "tests/cli_helpers.hpp"
+#include "tests/small_bed.hpp"
+
+using namespace soilbin;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string num(double v) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
+// A `dump custom` of the bed as LIGGGHTS writes one, its columns in an order of its own, after
+// an earlier snapshot of other positions (the last one is the bed). Scaled coordinates if asked.
+std::string dump_of(const Data& d, const BinSpec& bin, bool scaled) {
+  const double lo[3] = {-0.01, -0.5 * bin.width - 0.01, -0.01}, hi[3] = {bin.length + 0.01, 0.5 * bin.width + 0.01, 0.3};
+  const Particles& p = d.particles;
+  std::string box = "ITEM: BOX BOUNDS ff ff ff\n";
+  for (int a = 0; a < 3; ++a) box += num(lo[a]) + " " + num(hi[a]) + "\n";
+  std::string out = "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\n" + box + "ITEM: ATOMS id x y z radius\n1 9 9 9 1\n";
+  out += "ITEM: TIMESTEP\n1000\nITEM: NUMBER OF ATOMS\n" + std::to_string(p.size()) + "\n" + box;
+  out += std::string("ITEM: ATOMS radius id type ") + (scaled ? "xs ys zs" : "x y z") +
+         " vx vy vz fx fy fz omegax omegay omegaz\n";
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    out += num(p.radius[k]) + " " + std::to_string(p.id[k] + 1) + " 1";
+    for (int a = 0; a < 3; ++a) out += " " + num(scaled ? (p.position[k][a] - lo[a]) / (hi[a] - lo[a]) : p.position[k][a]);
+    for (int a = 0; a < 3; ++a) out += " " + num(p.velocity[k][a]);
+    out += " 0 0 0";
+    for (int a = 0; a < 3; ++a) out += " " + num(p.spin[k][a]);
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(BedFormats, LiggghtsDataFileAndDumpReadToTheBedsOwnNumbers) {
+  const soilbin::testing::SmallBed bed = soilbin::testing::quick_small_bed(2000);
+  const Data& d = bed.data;
+  const BinSpec bin = soilbin::testing::small_bed_spec().bin;
+  const fs::path dir = fs::temp_directory_path() / "soilbin_bed_formats";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  export_bed((dir / "bed.csv").string(), BedFormat::csv, d, bin, 0.1);
+  export_bed((dir / "bed.data").string(), BedFormat::liggghts, d, bin, 0.1);
+  std::ofstream(dir / "bed.dump") << dump_of(d, bin, false);
+  std::ofstream(dir / "scaled.dump") << dump_of(d, bin, true);
+  const Particles& p = d.particles;
+  for (const char* name : {"bed.csv", "bed.data", "bed.dump", "scaled.dump"}) {
+    const BedFile f = read_bed_file((dir / name).string());
+    EXPECT_EQ(f.format, std::string(name) == "bed.csv" ? "soilbin CSV" : name == std::string("bed.data") ? "LIGGGHTS data file" : "LIGGGHTS text dump");
+    EXPECT_TRUE(f.has_motion) << name;
+    ASSERT_EQ(f.spheres.size(), p.size()) << name << ": the dump's last snapshot";
+    const double tolerance = std::string(name) == "scaled.dump" ? 1e-12 : 0.0;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const BedFileSphere& s = f.spheres[k];
+      ASSERT_EQ(s.id, p.id[k]) << name << " row " << k;
+      EXPECT_EQ(s.radius, p.radius[k]) << name;
+      for (int a = 0; a < 3; ++a) {
+        EXPECT_NEAR(s.position[a], p.position[k][a], tolerance) << name << " row " << k;
+        EXPECT_EQ(s.velocity[a], p.velocity[k][a]) << name << " row " << k;
+        EXPECT_EQ(s.spin[a], p.spin[k][a]) << name << " row " << k;
+      }
+    }
+  }
+  EXPECT_THROW(read_bed_file((dir / "none.data").string()), std::runtime_error);
+  fs::remove_all(dir);
+}
+
+TEST(BedFormats, ADataFileGivesTheBedTheCsvGivesWithItsOwnBonds) {
+  const soilbin::testing::SmallBed bed = soilbin::testing::quick_small_bed(2000);
+  const Data& d = bed.data;
+  const BedSpec spec = soilbin::testing::small_bed_spec();
+  const fs::path dir = fs::temp_directory_path() / "soilbin_bed_formats_import";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "csv");
+  fs::create_directories(dir / "data");
+  // Positions only, on both sides: the bonds by the scene's rule.
+  export_bed((dir / "csv" / "bed.csv").string(), BedFormat::csv, d, spec.bin, spec.height);
+  fs::remove(dir / "csv" / "bed.bonds.csv");
+  fs::remove(dir / "csv" / "bed.contacts.csv");
+  export_bed((dir / "data" / "bed.data").string(), BedFormat::liggghts, d, spec.bin, spec.height);
+  const Data from_csv = import_bed((dir / "csv" / "bed.csv").string(), spec, bed.model);
+  const Data from_data = import_bed((dir / "data" / "bed.data").string(), spec, bed.model);
+  ASSERT_EQ(from_data.particles.size(), from_csv.particles.size());
+  ASSERT_GT(from_csv.bonds.size(), from_csv.particles.size()) << "bonded by the rule";
+  EXPECT_EQ(from_data.particles.position, from_csv.particles.position);
+  EXPECT_EQ(from_data.particles.inv_mass, from_csv.particles.inv_mass);
+  EXPECT_EQ(from_data.bonds.i, from_csv.bonds.i);
+  EXPECT_EQ(from_data.bonds.j, from_csv.bonds.j);
+
+  // With a Bonds section: those bonds, not the rule's; here only every other intact bond.
+  std::string text = soilbin::testing::slurp(dir / "data" / "bed.data");
+  std::string bonds = "\nBonds\n\n";
+  std::size_t count = 0;
+  for (std::size_t b = 0; b < d.bonds.size(); b += 2) {
+    if (!d.bonds.intact[b]) continue;
+    ++count;
+    bonds += std::to_string(count) + " 1 " + std::to_string(d.particles.id[d.bonds.i[b]] + 1) + " " +
+             std::to_string(d.particles.id[d.bonds.j[b]] + 1) + "\n";
+  }
+  text.insert(text.find("1 atom types"), std::to_string(count) + " bonds\n1 bond types\n");
+  std::ofstream(dir / "data" / "bed.data") << text << bonds;
+  const Data with_bonds = import_bed((dir / "data" / "bed.data").string(), spec, bed.model);
+  ASSERT_GT(count, 50u);
+  EXPECT_EQ(with_bonds.bonds.size(), count);
+  fs::remove_all(dir);
+}
+
+TEST(BedFormats, BadLiggghtsFilesAreRefusedNamingTheLine) {
+  const fs::path root = fs::temp_directory_path() / "soilbin_bed_formats_bad";
+  fs::remove_all(root);
+  fs::create_directories(root);
+  std::ofstream(root / "scene.toml") << "[bin]\nlength = 0.30\nwidth = 0.20\n[bed]\nheight = 0.10\nfrom = \"bad.bed\"\n"
+                                     << "[cache]\ndir = \"" << (root / "cache").string() << "\"\n";
+  const std::string head = "LIGGGHTS data file\n\n2 atoms\n1 atom types\n\n", atoms = "Atoms # granular\n\n";
+  const std::string one = "1 1 0.02 2760 0.1 0 0.05\n", two = "2 1 0.02 2760 0.2 0 0.05\n";
+  const std::string dump = "ITEM: TIMESTEP\n5\nITEM: NUMBER OF ATOMS\n3\nITEM: BOX BOUNDS ff ff ff\n0 1\n-1 1\n0 1\n";
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {head + atoms + one + "2 1 0.02 2760 0.2 0\n", "bad.bed:9: 6 columns in Atoms"},
+      {head + atoms + one, "bad.bed:3: the header says 2 atoms, Atoms lists 1"},
+      {head + "Atoms # atomic\n\n" + one + two, "bad.bed:6: Atoms in style 'atomic'"},
+      {head + atoms + one + "0 1 0.02 2760 0.2 0 0.05\n", "bad.bed:9: the atom id = 0: LIGGGHTS counts atoms from 1"},
+      {head + atoms + one + "2 1 0.02 2760 0.5 0 0.05\n", "bad.bed:9: sphere 2 at (0.5, 0, 0.05) is outside the bin"},
+      {head + atoms + one + "2 1 0.02 2760 0.2 inf 0.05\n", "bad.bed:9: y = 'inf' is not a finite number"},
+      {head + atoms + one + two + "\nVelocities\n\n3 0 0 0 0 0 0\n", "bad.bed:13: a velocity of atom 3, which is not in Atoms"},
+      {dump + "ITEM: ATOMS id x y z radius\n1 0.1 0 0.05 0.01\n2 0.2 0 0.05 0.01\n", "bad.bed:4: the last snapshot says 3 atoms and lists 2"},
+      {dump + "ITEM: ATOMS id x y z\n1 0.1 0 0.05\n", "bad.bed:9: the dump's columns 'id x y z' lack"},
+      {dump + "ITEM: ATOMS id x y z radius\n1 0.1 0 0.05\n", "bad.bed:10: 4 columns where ITEM: ATOMS names 5"},
+      {"x y z r\n0.1 0 0.05 0.01\n", "bad.bed: not a bed file soilbin reads"},
+  };
+  const std::string exe = SOILBIN_EXE, log = (root / "log.txt").string();
+  for (const auto& [text, message] : cases) {
+    std::ofstream(root / "bad.bed") << text;
+    EXPECT_NE(soilbin::testing::wait_for(soilbin::testing::spawn(
+                  {exe, "bed", (root / "scene.toml").string(), "--quiet", "--out", (root / "bed").string()}, 0, log)), 0)
+        << message;
+    EXPECT_NE(soilbin::testing::slurp(log).find(message), std::string::npos)
+        << "expected '" << message << "' in: " << soilbin::testing::slurp(log);
+  }
+  // A well-formed data file is read (its two spheres, bonded by the rule).
+  std::ofstream(root / "bad.bed") << head << atoms << one << two;
+  EXPECT_EQ(soilbin::testing::wait_for(soilbin::testing::spawn(
+                {exe, "bed", (root / "scene.toml").string(), "--quiet", "--out", (root / "bed").string()}, 0, log)), 0)
+      << soilbin::testing::slurp(log);
+  fs::remove_all(root);
+}
