@@ -61,15 +61,17 @@ std::vector<std::string> export_csv(const std::string& path, const Data& d) {
   return files;
 }
 
-std::vector<std::string> export_liggghts(const std::string& path, const Data& d, const BinSpec& bin, double height) {
+std::vector<std::string> export_liggghts(const std::string& path, const Data& d, const BinSpec& bin, double height,
+                                         double box_top) {
   const Particles& p = d.particles;
   // The box is the bin's, a little larger, and tall enough for the bed and a tool above it.
   const double margin = 0.05;
+  const double top = box_top > 0.0 ? box_top : std::max(bin.wall_height, 2.0 * height) + margin;
   std::string out = "soilbin bed: " + std::to_string(p.size()) + " spheres (atom_style granular, units si)\n\n" +
-                    std::to_string(p.size()) + " atoms\n1 atom types\n\n" + num(-margin) + " " +
+                    std::to_string(p.size()) + " atoms\n2 atom types\n\n" + num(-margin) + " " +
                     num(bin.length + margin) + " xlo xhi\n" + num(-0.5 * bin.width - margin) + " " +
                     num(0.5 * bin.width + margin) + " ylo yhi\n" + num(-margin) + " " +
-                    num(std::max(bin.wall_height, 2.0 * height) + margin) + " zlo zhi\n\nAtoms\n\n";
+                    num(top) + " zlo zhi\n\nAtoms\n\n";
   for (std::size_t k = 0; k < p.size(); ++k) {
     const double r = p.radius[k];
     const double density = p.inv_mass[k] > 0.0 ? 1.0 / p.inv_mass[k] / (4.0 / 3.0 * kPi * r * r * r) : 0.0;
@@ -112,8 +114,8 @@ BedFormat bed_format(const std::string& path, const std::string& format) {
 }
 
 std::vector<std::string> export_bed(const std::string& path, BedFormat format, const Data& data, const BinSpec& bin,
-                                    double bed_height) {
-  return format == BedFormat::csv ? export_csv(path, data) : export_liggghts(path, data, bin, bed_height);
+                                    double bed_height, double box_top) {
+  return format == BedFormat::csv ? export_csv(path, data) : export_liggghts(path, data, bin, bed_height, box_top);
 }
 
 }  // namespace soilbin

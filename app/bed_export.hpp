@@ -26,9 +26,11 @@ BedFormat bed_format(const std::string& path, const std::string& format);
 //            force: what a pass inherits from the bed), every number to 17 digits;
 //  liggghts: a read_data file for atom_style granular (Atoms: id type diameter density x y z,
 //            the atom id the particle's id + 1, as LIGGGHTS counts from 1;
-//            Velocities: id vx vy vz wx wy wz), the box the bin's; bonds and contact history
-//            have no place in it.
+//            Velocities: id vx vy vz wx wy wz), every sphere of type 1 and type 2 left for the
+//            walls and tools (their contact constants differ); the box the bin's, its top
+//            `box_top` if above 0 (to hold a tool), else twice the bed; bonds and contact
+//            history have no place in it.
 std::vector<std::string> export_bed(const std::string& path, BedFormat format, const Data& data, const BinSpec& bin,
-                                    double bed_height);
+                                    double bed_height, double box_top = 0.0);
 
 }  // namespace soilbin

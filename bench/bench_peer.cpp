@@ -17,6 +17,7 @@
 #include <string>
 
 #include "app/bed_cache.hpp"
+#include "app/bed_export.hpp"
 #include "app/scene_tool.hpp"
 #include "bench/carve_tool.hpp"
 #include "geometry/stl.hpp"
@@ -63,19 +64,10 @@ void write_liggghts(const Start& s, const fs::path& dir) {
   const double gn_pw = 2 * beta * std::sqrt(kn_pw * m) / m, gt_pw = 2 * beta * std::sqrt(ks_pw * m / 3.5) / m;
   const double mu = p.friction[0];
   const double L = s.scene.bed.bin.length, W = s.scene.bed.bin.width;
-  // The box hugs the bin (the tool starts at mid-bin and stays inside it), so that LIGGGHTS'
-  // domain decomposition splits the particles evenly between ranks.
-  std::ofstream data(dir / "bed.data");
-  data.precision(17);
-  data << "soilbin peer bed: " << p.size() << " spheres\n\n" << p.size() << " atoms\n2 atom types\n\n"
-       << -0.05 << " " << L + 0.05 << " xlo xhi\n" << -0.5 * W - 0.05 << " " << 0.5 * W + 0.05 << " ylo yhi\n"
-       << -0.05 << " " << 1.3 << " zlo zhi\n\nAtoms\n\n";
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    const double r = p.radius[k];
-    const double density = 1.0 / p.inv_mass[k] / (4.0 / 3.0 * M_PI * r * r * r);
-    data << k + 1 << " 1 " << 2 * r << " " << density << " " << p.position[k].x() << " " << p.position[k].y() << " "
-         << p.position[k].z() << "\n";
-  }
+  // The bed as `soilbin bed --export` writes it (type 1; type 2 is the walls' and tool's), the
+  // box hugging the bin so that LIGGGHTS' domain decomposition splits the particles evenly
+  // between ranks, and tall enough for the tool's shank.
+  export_bed((dir / "bed.data").string(), BedFormat::liggghts, s.data, s.scene.bed.bin, s.scene.bed.height, 1.3);
   TriangleMesh placed = s.tool.mesh;
   placed.transform(Eigen::Matrix3d::Identity(), s.tool.model.start);
   // LIGGGHTS refuses triangles with an angle under 0.057 degrees; the corefined union leaves a
@@ -176,12 +168,15 @@ int main(int argc, char** argv) {
     omp_set_num_threads(threads);
     Start s = start_state(scene_file);
     run_steps(s.model, s.data, static_cast<std::uint64_t>(warmup));
-    double draft = 0.0;
+    double draft = 0.0, draft_squares = 0.0;
     const std::uint64_t builds_before = s.data.list_builds;
     const double t0 = omp_get_wtime();
     for (long k = 0; k < steps; ++k) {
       step(s.model, s.data);
-      if ((k + 1) % 10 == 0) draft += -s.data.tools[0].force.x();
+      if ((k + 1) % 10 == 0) {  // as LIGGGHTS' thermo every 10 steps
+        draft += -s.data.tools[0].force.x();
+        draft_squares += s.data.tools[0].force.x() * s.data.tools[0].force.x();
+      }
     }
     const double seconds = omp_get_wtime() - t0;
     nlohmann::ordered_json j;
@@ -191,7 +186,9 @@ int main(int argc, char** argv) {
     j["steps"] = steps;
     j["seconds"] = seconds;
     j["particle_steps_per_s"] = s.data.particles.size() * static_cast<double>(steps) / seconds;
-    j["draft_mean"] = draft / static_cast<double>(steps / 10);
+    const double samples = static_cast<double>(steps / 10), mean = draft / samples;
+    j["draft_mean"] = mean;
+    j["draft_sd"] = std::sqrt(std::max(0.0, draft_squares / samples - mean * mean));  // of the samples, within the window
     j["list_builds"] = s.data.list_builds - builds_before;  // while timed
     std::size_t fastest = 0;
     for (std::size_t k = 1; k < s.data.particles.size(); ++k)

@@ -103,7 +103,7 @@ TEST(BedExport, LiggghtsDataFileHasItsSectionsAndCounts) {
     return lines.size();
   };
   index_of(std::to_string(n) + " atoms");
-  index_of("1 atom types");
+  index_of("2 atom types");  // type 2 for the walls and tools
   const std::size_t atoms = index_of("Atoms"), velocities = index_of("Velocities");
   ASSERT_LT(atoms + n + 2, lines.size());
   ASSERT_EQ(velocities, atoms + n + 3) << "N atom lines between the sections";

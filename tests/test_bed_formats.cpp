@@ -115,7 +115,7 @@ TEST(BedFormats, ADataFileGivesTheBedTheCsvGivesWithItsOwnBonds) {
     bonds += std::to_string(count) + " 1 " + std::to_string(d.particles.id[d.bonds.i[b]] + 1) + " " +
              std::to_string(d.particles.id[d.bonds.j[b]] + 1) + "\n";
   }
-  text.insert(text.find("1 atom types"), std::to_string(count) + " bonds\n1 bond types\n");
+  text.insert(text.find("2 atom types"), std::to_string(count) + " bonds\n1 bond types\n");
   std::ofstream(dir / "data" / "bed.data") << text << bonds;
   const Data with_bonds = import_bed((dir / "data" / "bed.data").string(), spec, bed.model);
   ASSERT_GT(count, 50u);

@@ -7,6 +7,11 @@
 #
 #   bench/peer/run.sh [WARMUP_STEPS] [TIMED_STEPS] [ROUNDS]     (default 500 1000 2)
 #
+# PEER_THREADS="1" runs only the given thread counts. Both read one bed: bench_peer writes it
+# with soilbin's own export (`soilbin bed --export`'s LIGGGHTS data file) from the state
+# soilbin starts from. The draft is the mean of -Fx over the timed steps (every 10th), with the
+# sd of those samples.
+#
 # Needs build/ (cmake -S . -B build && cmake --build build -j2). The peer bed is built and
 # cached by soilbin on the first call (a few minutes).
 set -eu
@@ -29,17 +34,19 @@ liggghts_once() {  # ranks
   (cd "$work" && mpirun --allow-run-as-root --oversubscribe -np "$1" liggghts -in in.peer \
       -var warmup "$warmup" -var steps "$steps" -echo none -log none > "$(basename "$log")" 2>&1) || {
     echo "LIGGGHTS failed; see $log" >&2; tail -20 "$log" >&2; exit 1; }
-  # The second run's loop time, and the mean of -f_tool[1] over its thermo lines.
+  # The second run's loop time, and the mean and sd of -f_tool[1] over its thermo lines.
   awk -v ranks="$1" -v steps="$steps" '
     /^ *Step/ { run++; next }
     /^Loop time of/ { loop[run] = $4; atoms = $(NF-1) ; next }
-    run == 2 && $1 ~ /^[0-9]+$/ && NF >= 5 { sum += -$3; n++; atoms_now = $2 }
-    END { printf "{\"code\":\"liggghts\",\"threads\":%d,\"particles\":%d,\"steps\":%d,\"seconds\":%.6g,\"particle_steps_per_s\":%.6g,\"draft_mean\":%.6g}\n",
-                 ranks, atoms_now, steps, loop[2], atoms_now * steps / loop[2], (n ? sum / n : 0) }' "$log"
+    # (its first line is the state before the first timed step: which soilbin does not sample: left out)
+    run == 2 && $1 ~ /^[0-9]+$/ && NF >= 5 { if (seen++) { sum += -$3; squares += $3 * $3; n++ }; atoms_now = $2 }
+    END { mean = (n ? sum / n : 0); sd = (n ? sqrt(squares / n - mean * mean) : 0)
+          printf "{\"code\":\"liggghts\",\"threads\":%d,\"particles\":%d,\"steps\":%d,\"seconds\":%.6g,\"particle_steps_per_s\":%.6g,\"draft_mean\":%.6g,\"draft_sd\":%.6g}\n",
+                 ranks, atoms_now, steps, loop[2], atoms_now * steps / loop[2], mean, sd }' "$log"
 }
 
 for round in $(seq "$rounds"); do
-  for t in 1 2; do
+  for t in ${PEER_THREADS:-1 2}; do
     ./build/bench/bench_peer run "$scene" --warmup "$warmup" --steps "$steps" --threads "$t" > "$work/row.json"
     cat "$work/row.json" | tee -a "$results"
     liggghts_once "$t" > "$work/row.json"
@@ -50,17 +57,19 @@ done
 python3 - "$results" <<'PY'
 import json, sys, statistics
 rows = [json.loads(l) for l in open(sys.argv[1]) if l.strip()]
-print("\n%-8s %-8s %14s %14s %12s" % ("code", "threads", "M p-steps/s", "(each round)", "draft (N)"))
-best = {}
+print("\n%-8s %-8s %14s %14s %12s %16s" % ("code", "threads", "M p-steps/s", "(each round)", "draft (N)", "sd in window (N)"))
+best, draft = {}, {}
 for code in ("soilbin", "liggghts"):
     for t in (1, 2):
         rs = [r for r in rows if r["code"] == code and r["threads"] == t]
         if not rs: continue
         rates = [r["particle_steps_per_s"] / 1e6 for r in rs]
         best[(code, t)] = statistics.median(rates)
-        print("%-8s %-8d %14.2f %14s %12.0f" % (code, t, best[(code, t)], " ".join("%.2f" % x for x in rates),
-                                              statistics.mean(r["draft_mean"] for r in rs)))
+        draft[(code, t)] = statistics.mean(r["draft_mean"] for r in rs)
+        print("%-8s %-8d %14.2f %14s %12.1f %16.1f" % (code, t, best[(code, t)], " ".join("%.2f" % x for x in rates),
+                                                     draft[(code, t)], statistics.mean(r.get("draft_sd", 0) for r in rs)))
 for t in (1, 2):
     if ("soilbin", t) in best and ("liggghts", t) in best:
-        print("soilbin / LIGGGHTS at %d thread(s) / rank(s): %.2f" % (t, best[("soilbin", t)] / best[("liggghts", t)]))
+        print("soilbin / LIGGGHTS at %d thread(s) / rank(s): speed %.2f, draft %+.1f %%" % (
+            t, best[("soilbin", t)] / best[("liggghts", t)], 100 * (draft[("soilbin", t)] / draft[("liggghts", t)] - 1)))
 PY
