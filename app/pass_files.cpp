@@ -133,8 +133,8 @@ PassResult finish_pass(const Scene& scene, const std::string& out, const Data& d
   j["wall_seconds"] = wall_seconds;
   j["seconds_by_stage"] = {{"neighbors", tally.stage_times.neighbors}, {"pack", tally.stage_times.pack},
                            {"pairs", tally.stage_times.pairs},         {"walls", tally.stage_times.walls},
-                           {"tools", tally.stage_times.tools},         {"gather", tally.stage_times.gather},
-                           {"integrate", tally.stage_times.integrate}, {"output_on_the_way", tally.output_seconds}};
+                           {"tools", tally.stage_times.tools},         {"advance", tally.stage_times.advance},
+                           {"output_on_the_way", tally.output_seconds}};
   j["seconds_in_list_builds"] = {{"reorder", tally.stage_times.reorder},       {"candidates", tally.stage_times.candidates},
                                  {"incidence", tally.stage_times.incidence},   {"laws", tally.stage_times.laws},
                                  {"wall_lists", tally.stage_times.wall_lists}, {"builds", tally.stage_times.rebuilds},

@@ -15,6 +15,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "app/bed_cache.hpp"
 #include "app/bed_export.hpp"
@@ -169,6 +170,7 @@ int main(int argc, char** argv) {
     Start s = start_state(scene_file);
     run_steps(s.model, s.data, static_cast<std::uint64_t>(warmup));
     double draft = 0.0, draft_squares = 0.0;
+    std::vector<double> blocks;  // the draft's mean over each 1000 steps
     const std::uint64_t builds_before = s.data.list_builds;
     const double t0 = omp_get_wtime();
     for (long k = 0; k < steps; ++k) {
@@ -177,6 +179,7 @@ int main(int argc, char** argv) {
         draft += -s.data.tools[0].force.x();
         draft_squares += s.data.tools[0].force.x() * s.data.tools[0].force.x();
       }
+      if ((k + 1) % 1000 == 0) blocks.push_back(draft);
     }
     const double seconds = omp_get_wtime() - t0;
     nlohmann::ordered_json j;
@@ -188,6 +191,9 @@ int main(int argc, char** argv) {
     j["particle_steps_per_s"] = s.data.particles.size() * static_cast<double>(steps) / seconds;
     const double samples = static_cast<double>(steps / 10), mean = draft / samples;
     j["draft_mean"] = mean;
+    for (std::size_t b = blocks.size(); b-- > 1;) blocks[b] = (blocks[b] - blocks[b - 1]) / 100.0;
+    if (!blocks.empty()) blocks[0] /= 100.0;
+    j["draft_blocks"] = blocks;
     j["draft_sd"] = std::sqrt(std::max(0.0, draft_squares / samples - mean * mean));  // of the samples, within the window
     j["list_builds"] = s.data.list_builds - builds_before;  // while timed
     std::size_t fastest = 0;

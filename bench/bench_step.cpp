@@ -74,9 +74,9 @@ int main(int argc, char** argv) {
       std::printf("threads %d: %.2f M particle-steps/s (best of %d; runs:", thread_counts[t], best / 1e6, rounds);
       for (double v : rates[t]) std::printf(" %.2f", v / 1e6);
       std::printf(")\n  profile: neighbours %.0f%%, pack %.0f%%, pairs (contacts + bonds) %.0f%%, walls %.0f%%, "
-                  "gather %.0f%%, integrate %.0f%%\n",
+                  "advance (gather, damping, integration) %.0f%%\n",
                   100 * p.neighbors / all, 100 * p.pack / all, 100 * p.pairs / all, 100 * p.walls / all,
-                  100 * p.gather / all, 100 * p.integrate / all);
+                  100 * p.advance / all);
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_step: %s\n", e.what());

@@ -90,10 +90,10 @@ int main(int argc, char** argv) {
     std::printf("%.2f M particle-steps/s; %.0f tool contacts per step; tool force x %.1f N\n",
                 d.particles.size() * steps / seconds / 1e6, static_cast<double>(tool_contacts) / steps,
                 d.tools[0].force.x());
-    std::printf("share of a step: tool %.1f%%, pairs %.1f%%, gather %.1f%%, integrate %.1f%%, neighbours %.1f%%, "
+    std::printf("share of a step: tool %.1f%%, pairs %.1f%%, advance (gather, damping, integration) %.1f%%, neighbours %.1f%%, "
                 "pack %.1f%%, walls %.1f%%\n",
-                100 * times.tools / all, 100 * times.pairs / all, 100 * times.gather / all,
-                100 * times.integrate / all, 100 * times.neighbors / all, 100 * times.pack / all,
+                100 * times.tools / all, 100 * times.pairs / all, 100 * times.advance / all,
+                100 * times.neighbors / all, 100 * times.pack / all,
                 100 * times.walls / all);
     std::printf("list rebuilds (%llu, %llu partial): reorder %.1f%%, grid and candidates %.1f%%, "
                 "incidence %.1f%%, contact laws %.1f%%, walls and copies %.1f%% of all step time\n",

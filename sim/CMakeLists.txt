@@ -1,14 +1,13 @@
 # The DEM engine. No CGAL and no GL header may be included here; it uses geometry's
 # CGAL-free query API for tools.
 add_library(soilbin_sim STATIC
+  advance.cpp
   bed_builder.cpp
   bonds.cpp
   checkpoint.cpp
   pair_force.cpp
   pair_force_avx2.cpp
   contact_list.cpp
-  damping_integrate.cpp
-  gather.cpp
   measure.cpp
   neighbor_grid.cpp
   renumber.cpp

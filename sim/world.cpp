@@ -145,8 +145,7 @@ void step(const Model& model, Data& data, StageTimes* times) {
     compute_pair_forces(model, data);
     compute_wall_forces(model, data);
     compute_tool_forces(model, data);
-    gather_forces(model, data);
-    damp_and_integrate(model, data);
+    advance_particles(model, data);
   } else {
     double t = omp_get_wtime();
     auto lap = [&t](double& slot) {
@@ -164,10 +163,8 @@ void step(const Model& model, Data& data, StageTimes* times) {
     lap(times->walls);
     compute_tool_forces(model, data);
     lap(times->tools);
-    gather_forces(model, data);
-    lap(times->gather);
-    damp_and_integrate(model, data);
-    lap(times->integrate);
+    advance_particles(model, data);
+    lap(times->advance);
   }
   data.time += model.dt;
   ++data.step;

@@ -37,15 +37,16 @@ struct Data {
 
 // Wall-clock seconds spent in each stage, accumulated (for profiles and benchmarks).
 struct StageTimes {
-  double neighbors = 0, pack = 0, pairs = 0, walls = 0, tools = 0, gather = 0, integrate = 0;
+  double neighbors = 0, pack = 0, pairs = 0, walls = 0, tools = 0;
+  double advance = 0;  // the sum per particle, damping and integration, in one pass
   // Inside `neighbors`, on the steps that rebuild the lists.
   double reorder = 0, candidates = 0, incidence = 0, laws = 0, wall_lists = 0;
   std::uint64_t rebuilds = 0, partial_rebuilds = 0, rows_searched = 0, rows = 0;
-  double total() const { return neighbors + pack + pairs + walls + tools + gather + integrate; }
+  double total() const { return neighbors + pack + pairs + walls + tools + advance; }
 };
 
 // One time step: neighbours, packing, pair forces (contacts and bonds), wall forces, tool
-// forces, sum per particle, damping and integration. With `times`, each stage is timed.
+// forces, then the advance: sum per particle, damping and integration. With `times`, each stage is timed.
 void step(const Model& model, Data& data, StageTimes* times = nullptr);
 void run_steps(const Model& model, Data& data, std::uint64_t steps);
 
@@ -78,8 +79,8 @@ void compute_pair_laws(const Model& model, Data& data);          // pair_force.c
 void compute_pair_forces(const Model& model, Data& data);        // pair_force.cpp
 void compute_wall_forces(const Model& model, Data& data);        // walls.cpp
 void compute_tool_forces(const Model& model, Data& data);        // tool_force.cpp
-void gather_forces(const Model& model, Data& data);              // gather.cpp
-void damp_and_integrate(const Model& model, Data& data);         // damping_integrate.cpp
+// Each particle's forces summed (gather.hpp), damped and integrated, in one pass (advance.cpp).
+void advance_particles(const Model& model, Data& data);
 
 // Bonds (bonds.cpp): bond every listed pair whose gap is at most `gap_tolerance` (call
 // update_neighbors first); returns the count.

@@ -39,10 +39,12 @@ liggghts_once() {  # ranks
     /^ *Step/ { run++; next }
     /^Loop time of/ { loop[run] = $4; atoms = $(NF-1) ; next }
     # (its first line is the state before the first timed step: which soilbin does not sample: left out)
-    run == 2 && $1 ~ /^[0-9]+$/ && NF >= 5 { if (seen++) { sum += -$3; squares += $3 * $3; n++ }; atoms_now = $2 }
+    run == 2 && $1 ~ /^[0-9]+$/ && NF >= 5 { if (seen++) { sum += -$3; squares += $3 * $3; n++; block += -$3
+                                                            if (n % 100 == 0) { blocks = blocks sep block / 100; sep = ","; block = 0 } }
+                                              atoms_now = $2 }
     END { mean = (n ? sum / n : 0); sd = (n ? sqrt(squares / n - mean * mean) : 0)
-          printf "{\"code\":\"liggghts\",\"threads\":%d,\"particles\":%d,\"steps\":%d,\"seconds\":%.6g,\"particle_steps_per_s\":%.6g,\"draft_mean\":%.6g,\"draft_sd\":%.6g}\n",
-                 ranks, atoms_now, steps, loop[2], atoms_now * steps / loop[2], mean, sd }' "$log"
+          printf "{\"code\":\"liggghts\",\"threads\":%d,\"particles\":%d,\"steps\":%d,\"seconds\":%.6g,\"particle_steps_per_s\":%.6g,\"draft_mean\":%.6g,\"draft_sd\":%.6g,\"draft_blocks\":[%s]}\n",
+                 ranks, atoms_now, steps, loop[2], atoms_now * steps / loop[2], mean, sd, blocks }' "$log"
 }
 
 for round in $(seq "$rounds"); do
@@ -68,6 +70,15 @@ for code in ("soilbin", "liggghts"):
         draft[(code, t)] = statistics.mean(r["draft_mean"] for r in rs)
         print("%-8s %-8d %14.2f %14s %12.1f %16.1f" % (code, t, best[(code, t)], " ".join("%.2f" % x for x in rates),
                                                      draft[(code, t)], statistics.mean(r.get("draft_sd", 0) for r in rs)))
+def blocks(code, t):
+    return [r.get("draft_blocks", []) for r in rows if r["code"] == code and r["threads"] == t][:1] or [[]]
+for t in (1, 2):
+    a, b = blocks("soilbin", t)[0], blocks("liggghts", t)[0]
+    if a and len(a) == len(b) and len(a) > 1:
+        d = [x - y for x, y in zip(a, b)]
+        print("draft per 1000 steps at %d: soilbin %s, LIGGGHTS %s; difference %.1f +- %.1f N (mean, se over %d blocks)" % (
+            t, " ".join("%.0f" % x for x in a), " ".join("%.0f" % x for x in b), statistics.mean(d),
+            statistics.stdev(d) / len(d) ** 0.5, len(d)))
 for t in (1, 2):
     if ("soilbin", t) in best and ("liggghts", t) in best:
         print("soilbin / LIGGGHTS at %d thread(s) / rank(s): speed %.2f, draft %+.1f %%" % (
