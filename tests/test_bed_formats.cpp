@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -160,4 +161,33 @@ TEST(BedFormats, BadLiggghtsFilesAreRefusedNamingTheLine) {
                 {exe, "bed", (root / "scene.toml").string(), "--quiet", "--out", (root / "bed").string()}, 0, log)), 0)
       << soilbin::testing::slurp(log);
   fs::remove_all(root);
+}
+
+// Where LIGGGHTS is installed (bench/peer/run.sh installs it; CI does not), it reads the
+// exported data file and steps it: the file is one LIGGGHTS accepts, not only one that looks right.
+TEST(BedFormats, LiggghtsReadsTheExportedDataFile) {
+  if (std::system("command -v liggghts > /dev/null 2>&1") != 0) GTEST_SKIP() << "no liggghts on PATH";
+  const soilbin::testing::SmallBed bed = soilbin::testing::quick_small_bed(2000);
+  const BinSpec bin = soilbin::testing::small_bed_spec().bin;
+  const fs::path dir = fs::temp_directory_path() / "soilbin_bed_formats_liggghts";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  export_bed((dir / "bed.data").string(), BedFormat::liggghts, bed.data, bin, 0.1);
+  const std::string pair = " peratomtypepair 2 1000 1000 1000 1000\n";
+  std::ofstream(dir / "in.test") << "atom_style granular\natom_modify map array\nboundary f f f\nnewton off\n"
+                                 << "communicate single vel yes\nunits si\nread_data bed.data\n"
+                                 << "neighbor 0.002 bin\nneigh_modify delay 0\n"
+                                 << "fix m1 all property/global kn" << pair << "fix m2 all property/global kt" << pair
+                                 << "fix m3 all property/global gamman" << pair << "fix m4 all property/global gammat" << pair
+                                 << "fix m5 all property/global coefficientFriction peratomtypepair 2 0.5 0.5 0.5 0.5\n"
+                                 << "pair_style gran model hooke/stiffness tangential history\npair_coeff * *\n"
+                                 << "timestep 1e-5\nfix gravity all gravity 9.81 vector 0.0 0.0 -1.0\n"
+                                 << "fix floor all wall/gran model hooke/stiffness tangential history primitive type 2 zplane 0.0\n"
+                                 << "fix integrate all nve/sphere\nthermo_style custom step atoms ke\nrun 10\n";
+  const int status = std::system(("cd " + dir.string() + " && liggghts -in in.test -log log.txt -screen none").c_str());
+  const std::string log = soilbin::testing::slurp(dir / "log.txt");
+  ASSERT_EQ(status, 0) << log;
+  EXPECT_NE(log.find("  " + std::to_string(bed.data.particles.size()) + " atoms"), std::string::npos) << log;
+  EXPECT_NE(log.find("Loop time of"), std::string::npos) << log;
+  fs::remove_all(dir);
 }
