@@ -15,6 +15,7 @@ option(SOILBIN_TESTS "Build the test suite" ON)
 option(SOILBIN_BENCH "Build the benchmarks" ON)
 # e.g. -DSOILBIN_SANITIZE=address,undefined: the test suite under ASan and UBSan (CI runs it).
 set(SOILBIN_SANITIZE "" CACHE STRING "Sanitizers to build with (-fsanitize=...), empty for none")
+option(SOILBIN_SANITIZE_CGAL "With SOILBIN_SANITIZE: the CGAL translation units sanitized too" ON)
 option(SOILBIN_FUZZ "Build the libFuzzer targets under fuzz/ (needs clang)" OFF)
 
 find_package(OpenMP REQUIRED)
