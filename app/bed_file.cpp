@@ -104,12 +104,17 @@ void read_data_file(BedFile& f, const std::vector<std::string>& lines) {
       count[last] = static_cast<std::size_t>(to_id(f.path, k + 1, "the number of " + last, w[0]));
       count_line[last] = k + 1;
     }
+    if (w.size() == 6 && w[3] == "xy")
+      for (int t = 0; t < 3; ++t)
+        if (to_number(f.path, k + 1, "a tilt", w[t]) != 0.0)
+          fail_at(f.path, k + 1, "a tilted (triclinic) box: soilbin reads orthogonal boxes");
     for (int a = 0; a < 3; ++a)
       if (w.size() == 4 && w[2] == std::string(1, "xyz"[a]) + "lo")
         for (int e = 0; e < 2; ++e) box[a][e] = to_number(f.path, k + 1, "the box", w[e]);
   }
   std::unordered_map<Index, std::size_t> at;  // sphere id -> its index in f.spheres
   std::size_t velocities = 0;
+  std::vector<std::size_t> velocity_line;  // each sphere's line in Velocities (0: none yet)
   while (k < lines.size()) {
     const std::vector<std::string> head = words(lines[k]);
     const std::size_t head_line = k + 1;
@@ -143,8 +148,13 @@ void read_data_file(BedFile& f, const std::vector<std::string>& lines) {
         f.spheres.push_back(s);
       } else if (section == "Velocities") {
         if (w.size() != 7) fail_at(f.path, n, std::to_string(w.size()) + " columns in Velocities, where granular has 7 (id vx vy vz wx wy wz)");
+        velocity_line.resize(f.spheres.size(), 0);
         const auto it = at.find(to_atom(f.path, n, "the atom id", w[0]));
         if (it == at.end()) fail_at(f.path, n, "a velocity of atom " + w[0] + ", which is not in Atoms (before it)");
+        if (velocity_line[it->second] != 0)
+          fail_at(f.path, n, "a second velocity of atom " + w[0] + " (the first on line " +
+                                 std::to_string(velocity_line[it->second]) + ")");
+        velocity_line[it->second] = n;
         BedFileSphere& s = f.spheres[it->second];
         for (int a = 0; a < 3; ++a) {
           s.velocity[a] = to_number(f.path, n, "a velocity", w[1 + a]);
@@ -207,18 +217,26 @@ void read_text_dump(BedFile& f, const std::vector<std::string>& lines) {
   };
   const int id = column({"id"});
   int pos[3], image[3], vel[3], spin[3];
-  bool scaled = false;
+  bool scaled[3], wrapped[3];  // per axis: xs (or xsu) scaled by the box; x (or xs) wrapped into it
   for (int a = 0; a < 3; ++a) {
     const std::string c(1, "xyz"[a]);
-    pos[a] = column({c.c_str(), (c + "u").c_str()});
-    if (pos[a] < 0 && (pos[a] = column({(c + "s").c_str()})) >= 0) scaled = true;
+    const std::string names[] = {c, c + "u", c + "s", c + "su"};
+    int form = -1;  // which of the names the dump has
+    pos[a] = -1;
+    for (int f = 0; f < 4 && form < 0; ++f)
+      if ((pos[a] = column({names[f].c_str()})) >= 0) form = f;
+    scaled[a] = form >= 2;
+    wrapped[a] = form == 0 || form == 2;
     image[a] = column({("i" + c).c_str()});
     vel[a] = column({("v" + c).c_str()});
     spin[a] = column({("omega" + c).c_str()});
   }
   const int radius = column({"radius"}), diameter = column({"diameter"});
-  if (id < 0 || pos[0] < 0 || pos[1] < 0 || pos[2] < 0 || (radius < 0 && diameter < 0))
-    fail_at(f.path, k + 1, "the dump's columns '" + lines[k].substr(12) + "' lack id, x y z (or xu yu zu, xs ys zs) or radius (or diameter)");
+  if (id < 0 || pos[0] < 0 || pos[1] < 0 || pos[2] < 0 || (radius < 0 && diameter < 0)) {
+    std::string named;
+    for (const std::string& c : columns) named += (named.empty() ? "" : " ") + c;
+    fail_at(f.path, k + 1, "the dump's columns '" + named + "' lack id, x y z (or xu yu zu, xs ys zs) or radius (or diameter)");
+  }
   f.has_motion = vel[0] >= 0 && vel[1] >= 0 && vel[2] >= 0;
   const bool has_spin = spin[0] >= 0 && spin[1] >= 0 && spin[2] >= 0;
   for (++k; k < lines.size(); ++k) {
@@ -232,9 +250,9 @@ void read_text_dump(BedFile& f, const std::vector<std::string>& lines) {
     s.radius = radius >= 0 ? to_number(f.path, n, "radius", w[radius]) : 0.5 * to_number(f.path, n, "diameter", w[diameter]);
     for (int a = 0; a < 3; ++a) {
       const double length = box[a][1] - box[a][0];
-      const double x = to_number(f.path, n, columns[pos[a]], w[pos[a]]);
-      s.position[a] = scaled ? box[a][0] + x * length : x;
-      if (image[a] >= 0 && !scaled && columns[pos[a]].size() == 1) s.position[a] += to_number(f.path, n, columns[image[a]], w[image[a]]) * length;
+      double x = to_number(f.path, n, columns[pos[a]], w[pos[a]]);
+      if (wrapped[a] && image[a] >= 0) x += to_number(f.path, n, columns[image[a]], w[image[a]]) * (scaled[a] ? 1.0 : length);
+      s.position[a] = scaled[a] ? box[a][0] + x * length : x;
       if (f.has_motion) s.velocity[a] = to_number(f.path, n, columns[vel[a]], w[vel[a]]);
       if (has_spin) s.spin[a] = to_number(f.path, n, columns[spin[a]], w[spin[a]]);
     }
@@ -280,6 +298,25 @@ CsvTable read_csv(const std::string& file, const std::vector<std::vector<std::st
     t.line.push_back(n);
   }
   return t;
+}
+
+std::size_t count_bed_spheres(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot read the bed file ([bed] from)");
+  std::string line, first;
+  while (first.empty() && std::getline(in, line))
+    if (!words(line).empty()) first = line;
+  std::size_t count = 0, rows = 1;
+  const bool dump = first.rfind("ITEM:", 0) == 0, csv = first.rfind("id,", 0) == 0;
+  for (bool number_next = dump && first.rfind("ITEM: NUMBER OF ATOMS", 0) == 0; std::getline(in, line);) {
+    const std::vector<std::string> w = words(line);
+    if (w.empty()) continue;
+    ++rows;
+    if (number_next) count = std::strtoul(w[0].c_str(), nullptr, 10);
+    number_next = dump && line.rfind("ITEM: NUMBER OF ATOMS", 0) == 0;
+    if (!dump && !csv && w.size() == 2 && w[1] == "atoms") return std::strtoul(w[0].c_str(), nullptr, 10);
+  }
+  return csv ? rows - 1 : count;
 }
 
 BedFile read_bed_file(const std::string& path) {

@@ -44,6 +44,10 @@ struct BedFile {
 // importer's (app/bed_import.hpp).
 BedFile read_bed_file(const std::string& path);
 
+// How many spheres the file holds, as its own count says (a dump's last snapshot, a data file's
+// header, a CSV's rows), without reading them: for estimates. Throws if it cannot be read.
+std::size_t count_bed_spheres(const std::string& path);
+
 // A CSV file of ours: a header naming the columns (one of `headers`), then rows of as many cells.
 struct CsvTable {
   std::string file;

@@ -82,7 +82,8 @@ ResourceEstimate estimate_resources(const Scene& s, bool with_pass, int threads,
                     ? s.bed.particles
                     : static_cast<std::size_t>((1.0 - s.bed.porosity) * s.bed.bin.length * s.bed.bin.width * s.bed.height / sphere);
   if (!s.bed_from.empty()) {  // a bed read from a file: its rows, and no steps to make it
-    e.particles = read_bed_file(s.bed_from).spheres.size();
+    if (!fs::exists(s.bed_from)) throw std::runtime_error(s.bed_from + ": no such bed file ([bed] from)");
+    e.particles = count_bed_spheres(s.bed_from);
   }
   const double n = static_cast<double>(e.particles);
   e.bed_cached = fs::exists(bed_cache_file(s));

@@ -3,6 +3,7 @@
 // soilbin's own CSV; malformed files refused naming the line.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -28,8 +29,9 @@ std::string num(double v) {
 }
 
 // A `dump custom` of the bed as LIGGGHTS writes one, its columns in an order of its own, after
-// an earlier snapshot of other positions (the last one is the bed). Scaled coordinates if asked.
-std::string dump_of(const Data& d, const BinSpec& bin, bool scaled) {
+// an earlier snapshot of other positions (the last one is the bed). Scaled coordinates if asked;
+// wrapped, if asked, as if every sphere had crossed the box once along x (x - L, image flag 1).
+std::string dump_of(const Data& d, const BinSpec& bin, bool scaled, bool wrapped = false) {
   const double lo[3] = {-0.01, -0.5 * bin.width - 0.01, -0.01}, hi[3] = {bin.length + 0.01, 0.5 * bin.width + 0.01, 0.3};
   const Particles& p = d.particles;
   std::string box = "ITEM: BOX BOUNDS ff ff ff\n";
@@ -37,14 +39,17 @@ std::string dump_of(const Data& d, const BinSpec& bin, bool scaled) {
   std::string out = "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1\n" + box + "ITEM: ATOMS id x y z radius\n1 9 9 9 1\n";
   out += "ITEM: TIMESTEP\n1000\nITEM: NUMBER OF ATOMS\n" + std::to_string(p.size()) + "\n" + box;
   out += std::string("ITEM: ATOMS radius id type ") + (scaled ? "xs ys zs" : "x y z") +
-         " vx vy vz fx fy fz omegax omegay omegaz\n";
+         " vx vy vz fx fy fz omegax omegay omegaz" + (wrapped ? " ix iy iz" : "") + "\n";
   for (std::size_t k = 0; k < p.size(); ++k) {
     out += num(p.radius[k]) + " " + std::to_string(p.id[k] + 1) + " 1";
-    for (int a = 0; a < 3; ++a) out += " " + num(scaled ? (p.position[k][a] - lo[a]) / (hi[a] - lo[a]) : p.position[k][a]);
+    for (int a = 0; a < 3; ++a) {
+      const double shift = wrapped && a == 0 ? (scaled ? 1.0 : hi[0] - lo[0]) : 0.0;
+      out += " " + num((scaled ? (p.position[k][a] - lo[a]) / (hi[a] - lo[a]) : p.position[k][a]) - shift);
+    }
     for (int a = 0; a < 3; ++a) out += " " + num(p.velocity[k][a]);
     out += " 0 0 0";
     for (int a = 0; a < 3; ++a) out += " " + num(p.spin[k][a]);
-    out += "\n";
+    out += wrapped ? " 1 0 0\n" : "\n";
   }
   return out;
 }
@@ -62,13 +67,17 @@ TEST(BedFormats, LiggghtsDataFileAndDumpReadToTheBedsOwnNumbers) {
   export_bed((dir / "bed.data").string(), BedFormat::liggghts, d, bin, 0.1);
   std::ofstream(dir / "bed.dump") << dump_of(d, bin, false);
   std::ofstream(dir / "scaled.dump") << dump_of(d, bin, true);
+  std::ofstream(dir / "wrapped.dump") << dump_of(d, bin, false, true);
+  std::ofstream(dir / "scaled-wrapped.dump") << dump_of(d, bin, true, true);
   const Particles& p = d.particles;
-  for (const char* name : {"bed.csv", "bed.data", "bed.dump", "scaled.dump"}) {
+  for (const char* name : {"bed.csv", "bed.data", "bed.dump", "scaled.dump", "wrapped.dump", "scaled-wrapped.dump"}) {
     const BedFile f = read_bed_file((dir / name).string());
     EXPECT_EQ(f.format, std::string(name) == "bed.csv" ? "soilbin CSV" : name == std::string("bed.data") ? "LIGGGHTS data file" : "LIGGGHTS text dump");
+    EXPECT_EQ(count_bed_spheres((dir / name).string()), p.size()) << name << ": the count without reading";
     EXPECT_TRUE(f.has_motion) << name;
     ASSERT_EQ(f.spheres.size(), p.size()) << name << ": the dump's last snapshot";
-    const double tolerance = std::string(name) == "scaled.dump" ? 1e-12 : 0.0;
+    const double tolerance = std::string(name).find('-') != std::string::npos || std::string(name) == "scaled.dump" ||
+                                     std::string(name) == "wrapped.dump" ? 1e-12 : 0.0;
     for (std::size_t k = 0; k < p.size(); ++k) {
       const BedFileSphere& s = f.spheres[k];
       ASSERT_EQ(s.id, p.id[k]) << name << " row " << k;
@@ -120,7 +129,33 @@ TEST(BedFormats, ADataFileGivesTheBedTheCsvGivesWithItsOwnBonds) {
   std::ofstream(dir / "data" / "bed.data") << text << bonds;
   const Data with_bonds = import_bed((dir / "data" / "bed.data").string(), spec, bed.model);
   ASSERT_GT(count, 50u);
-  EXPECT_EQ(with_bonds.bonds.size(), count);
+  ASSERT_EQ(with_bonds.bonds.size(), count);
+  // The very pairs written (by sphere id; the storage order is the file's, the bed's own).
+  auto id_pairs = [](const Data& x, bool every_other) {
+    std::vector<std::pair<Index, Index>> out;
+    for (std::size_t b = 0; b < x.bonds.size(); b += every_other ? 2 : 1)
+      if (x.bonds.intact[b]) out.emplace_back(x.particles.id[x.bonds.i[b]], x.particles.id[x.bonds.j[b]]);
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  EXPECT_EQ(id_pairs(with_bonds, false), id_pairs(d, true));
+  // A bed trimmed lower than the file: the bonds of the spheres above it go with them.
+  BedSpec lower = spec;
+  lower.height = 0.6 * spec.height;
+  const Data trimmed = import_bed((dir / "data" / "bed.data").string(), lower, bed.model);
+  ASSERT_LT(trimmed.particles.size(), from_data.particles.size());
+  std::size_t kept = 0;
+  for (const auto& [a, b] : id_pairs(d, true)) {
+    bool ia = false, ib = false;
+    for (std::size_t k = 0; k < d.particles.size(); ++k) {
+      if (d.particles.id[k] == a) ia = d.particles.position[k].z() <= lower.height;
+      if (d.particles.id[k] == b) ib = d.particles.position[k].z() <= lower.height;
+    }
+    kept += ia && ib;
+  }
+  EXPECT_GT(kept, 10u);
+  EXPECT_LT(kept, count);
+  EXPECT_EQ(trimmed.bonds.size(), kept);
   fs::remove_all(dir);
 }
 
@@ -144,6 +179,10 @@ TEST(BedFormats, BadLiggghtsFilesAreRefusedNamingTheLine) {
       {dump + "ITEM: ATOMS id x y z radius\n1 0.1 0 0.05 0.01\n2 0.2 0 0.05 0.01\n", "bad.bed:4: the last snapshot says 3 atoms and lists 2"},
       {dump + "ITEM: ATOMS id x y z\n1 0.1 0 0.05\n", "bad.bed:9: the dump's columns 'id x y z' lack"},
       {dump + "ITEM: ATOMS id x y z radius\n1 0.1 0 0.05\n", "bad.bed:10: 4 columns where ITEM: ATOMS names 5"},
+      {dump + "ITEM: ATOMS\n", "bad.bed:9: the dump's columns '' lack id"},
+      {"LIGGGHTS data file\n\n2 atoms\n0 0.5 0 xy xz yz\n", "bad.bed:4: a tilted (triclinic) box"},
+      {head + atoms + one + two + "\nVelocities\n\n1 0 0 0 0 0 0\n1 0 0 0 0 0 0\n",
+       "bad.bed:14: a second velocity of atom 1 (the first on line 13)"},
       {"x y z r\n0.1 0 0.05 0.01\n", "bad.bed: not a bed file soilbin reads"},
   };
   const std::string exe = SOILBIN_EXE, log = (root / "log.txt").string();
