@@ -51,6 +51,17 @@ Plot draft_plot(const Study& s, const std::vector<PassResult>& points, double fr
   return plot;
 }
 
+// Whether the sweep's drafts reach the measured one from both sides (then two neighbouring
+// values straddle it); if not, the choice is only the nearest end of the range.
+bool measured_in_range(const std::vector<CalibrationRow>& cal, double measured) {
+  bool below = false, above = false;
+  for (const CalibrationRow& r : cal) {
+    below = below || r.draft <= measured;
+    above = above || r.draft >= measured;
+  }
+  return below && above;
+}
+
 // Tables 3 and 4 as numbers, for programs: what report.md prints, unrounded. Each draft is the
 // mean over the study's seeds, with its seed-to-seed standard error (null for one seed).
 nlohmann::ordered_json study_json(const Study& s, const std::vector<CalibrationRow>& cal, double chosen,
@@ -100,6 +111,7 @@ nlohmann::ordered_json study_json(const Study& s, const std::vector<CalibrationR
     t3["rows"].push_back(row);
   }
   t3["chosen"] = chosen;
+  t3["measured_in_range"] = measured_in_range(cal, s.measured);  // false: the choice is only the nearest end
   nlohmann::ordered_json at;
   replicates(at, at_chosen);
   at["relative_error"] = or_null(!s.procedure_check, relative_error(at_chosen.draft.mean, s.measured));
@@ -169,6 +181,16 @@ void write_table3(std::ostringstream& md, const Study& s, const std::vector<Cali
      << "; sd is the draft's fluctuation over the stable section. Chosen: **" << s.parameter << " = "
      << f("%.3g", chosen) << unit_after << "** (smallest relative error)"
      << (s.parameter == "kn" ? "; the paper chose 1.1e4 N/m" : "") << ".\n\n";
+  if (!cal.empty() && !measured_in_range(cal, s.measured)) {
+    const bool all_above = cal.front().draft > s.measured;
+    const auto nearest = std::min_element(cal.begin(), cal.end(), [](const CalibrationRow& a, const CalibrationRow& b) {
+      return a.relative_error < b.relative_error;
+    });
+    md << "**The calibration does not meet the measurement:** every draft of the sweep is "
+       << (all_above ? "above" : "below") << " the measured " << f("%.0f", s.measured) << " N, the nearest ("
+       << f("%.0f", nearest->draft) << " N at " << s.parameter << " = " << f("%.3g", nearest->value) << unit_after << ") by "
+       << f("%.1f", 100 * nearest->relative_error) << " %; the choice is that end of the range, not a match.\n\n";
+  }
   if (at_chosen.draft.n > 1) {
     md << "At the chosen value over " << at_chosen.draft.n << " bed seeds: **" << f("%.0f", at_chosen.draft.mean)
        << " N, standard error " << f("%.0f", at_chosen.draft.se) << " N** (seed-to-seed sd " << f("%.0f", at_chosen.draft.sd)

@@ -60,18 +60,20 @@ void run_collect(const fs::path& root, const std::string& study_file) {
   ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cmd << "\n" << slurp(root / "collect.log");
 }
 
-// The study collected from made-up finished cases into `root`.
-void collect_fake_study(const fs::path& root, const std::string& study) {
+// The study collected from made-up finished cases into `root`, the calibration's drafts
+// shifted by `calibration_shift` N, the points' passes made at `chosen`.
+void collect_fake_study(const fs::path& root, const std::string& study, double calibration_shift = 0.0,
+                        double chosen = 1.1e4) {
   fs::remove_all(root);
   const std::string file = std::string(SOILBIN_SCENES) + "/" + study;
   const soilbin::Study s = soilbin::load_study(file);
   for (int k = 0; k < 5; ++k) {
     char name[32];
     std::snprintf(name, sizeof name, "kn-%.6g", kKn[k]);
-    fake_pass(root / "calibration" / name, kCal[k], 50.0 + k, -100.0, soilbin::study_scene(s, s.calibration_scene, kKn[k], -1));
+    fake_pass(root / "calibration" / name, kCal[k] + calibration_shift, 50.0 + k, -100.0, soilbin::study_scene(s, s.calibration_scene, kKn[k], -1));
   }
   for (const soilbin::StudyPoint& p : s.points)
-    fake_pass(root / "points" / p.name, kDrafts.at(p.name), 80.0, -500.0, soilbin::study_scene(s, p.scene, 1.1e4, -1));
+    fake_pass(root / "points" / p.name, kDrafts.at(p.name), 80.0, -500.0, soilbin::study_scene(s, p.scene, chosen, -1));
   fs::create_directories(root);
   run_collect(root, file);
 }
@@ -110,6 +112,25 @@ TEST(StudyJson, HoldsTheTablesThatReportMdPrints) {
     EXPECT_NEAR(std::stod(m[3]), 100 * re, 0.005 + 1e-9);
     EXPECT_EQ(std::stod(m[4]), std::round(row["signal_sd_N"].get<double>()));
   }
+}
+
+// A sweep whose drafts all lie on one side of the measurement: the choice is its nearest end,
+// and the report and study.json say the measurement is not met.
+TEST(StudyJson, ACalibrationThatCannotMeetTheMeasurementSaysSo) {
+  const fs::path root = fs::temp_directory_path() / "soilbin_study_json_unmet";
+  collect_fake_study(root, "paper/study-kn.toml");
+  EXPECT_EQ(nlohmann::json::parse(slurp(root / "study.json"))["table3"]["measured_in_range"], true);
+  EXPECT_EQ(slurp(root / "report.md").find("does not meet the measurement"), std::string::npos);
+  collect_fake_study(root, "paper/study-kn.toml", 700.0, 9e3);  // 2500..2900 N against 2021 N
+  const nlohmann::json j = nlohmann::json::parse(slurp(root / "study.json"));
+  EXPECT_EQ(j["table3"]["measured_in_range"], false);
+  EXPECT_EQ(j["table3"]["chosen"], 9e3) << "the end nearest the measurement";
+  const std::string md = slurp(root / "report.md");
+  EXPECT_NE(md.find("**The calibration does not meet the measurement:** every draft of the sweep is above the measured "
+                    "2021 N, the nearest (2500 N at kn = 9e+03"),
+            std::string::npos)
+      << md;
+  fs::remove_all(root);
 }
 
 TEST(StudyJson, AProcedureCheckIsNotScoredAgainstFullScaleMeasurements) {
