@@ -78,4 +78,18 @@ inline void write_tiny_scene(const std::filesystem::path& file, const std::files
                       << "[cache]\ndir = \"" << cache_dir.string() << "\"\n";
 }
 
+// A scene in `root` whose bed is read from `bed_file` (beside it), in a 0.30 x 0.20 m bin,
+// 0.10 m high, its cache in root/cache: for the tests of bad bed files.
+inline void write_bed_reading_scene(const std::filesystem::path& root, const std::string& bed_file) {
+  std::ofstream(root / "scene.toml") << "[bin]\nlength = 0.30\nwidth = 0.20\n[bed]\nheight = 0.10\nfrom = \"" << bed_file
+                                     << "\"\n[cache]\ndir = \"" << (root / "cache").string() << "\"\n";
+}
+
+// `soilbin bed` on that scene with `text` as the bed file: its exit code, its stderr in `log`.
+inline int bed_from_text(const std::filesystem::path& root, const std::string& bed_file, const std::string& text,
+                         const std::string& log) {
+  std::ofstream(root / bed_file) << text;
+  return wait_for(spawn({SOILBIN_EXE, "bed", (root / "scene.toml").string(), "--quiet", "--out", (root / "bed").string()}, 0, log));
+}
+
 }  // namespace soilbin::testing

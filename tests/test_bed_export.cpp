@@ -199,8 +199,7 @@ TEST(BedImport, BadBedFilesAreRefusedNamingTheLine) {
   const fs::path root = fs::temp_directory_path() / "soilbin_bed_import_bad";
   fs::remove_all(root);
   fs::create_directories(root);
-  std::ofstream(root / "scene.toml") << "[bin]\nlength = 0.30\nwidth = 0.20\n[bed]\nheight = 0.10\nfrom = \"bad.csv\"\n"
-                                     << "[cache]\ndir = \"" << (root / "cache").string() << "\"\n";
+  soilbin::testing::write_bed_reading_scene(root, "bad.csv");
   const std::string header = "id,x,y,z,radius,vx,vy,vz,wx,wy,wz\n", ok = "0,0.1,0,0.05,0.01,0,0,0,0,0,0\n";
   const std::vector<std::pair<std::string, std::string>> cases{
       {header + ok + "1,0.15,0,0.05,0.01,0,0,0,0,0\n", "bad.csv:3: 10 columns where the header has 11"},
@@ -211,20 +210,15 @@ TEST(BedImport, BadBedFilesAreRefusedNamingTheLine) {
       {header + ok + "1,0.5,0,0.05,0.01,0,0,0,0,0,0\n", "bad.csv:3: sphere 1 at (0.5, 0, 0.05) is outside the bin"},
       {header + ok + "0,0.2,0,0.05,0.01,0,0,0,0,0,0\n", "bad.csv:3: id 0 again (first on line 2)"},
   };
-  const std::string exe = SOILBIN_EXE, log = (root / "log.txt").string();
+  const std::string log = (root / "log.txt").string();
   for (const auto& [text, message] : cases) {
-    std::ofstream(root / "bad.csv") << text;
-    EXPECT_NE(soilbin::testing::wait_for(soilbin::testing::spawn(
-                  {exe, "bed", (root / "scene.toml").string(), "--quiet", "--out", (root / "bed").string()}, 0, log)), 0)
-        << message;
+    EXPECT_NE(soilbin::testing::bed_from_text(root, "bad.csv", text, log), 0) << message;
     EXPECT_NE(soilbin::testing::slurp(log).find(message), std::string::npos)
         << "expected '" << message << "' in: " << soilbin::testing::slurp(log);
   }
   // A bond to a sphere the bed does not have.
-  std::ofstream(root / "bad.csv") << header << ok << "1,0.2,0,0.05,0.01,0,0,0,0,0,0\n";
   std::ofstream(root / "bad.bonds.csv") << "id_i,id_j\n0,7\n";
-  EXPECT_NE(soilbin::testing::wait_for(soilbin::testing::spawn(
-                {exe, "bed", (root / "scene.toml").string(), "--quiet", "--out", (root / "bed").string()}, 0, log)), 0);
+  EXPECT_NE(soilbin::testing::bed_from_text(root, "bad.csv", header + ok + "1,0.2,0,0.05,0.01,0,0,0,0,0,0\n", log), 0);
   EXPECT_NE(soilbin::testing::slurp(log).find("bad.bonds.csv:2: bond to sphere 7, which is not in the bed"),
             std::string::npos) << soilbin::testing::slurp(log);
   bool cached = false;

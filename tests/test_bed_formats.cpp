@@ -163,8 +163,7 @@ TEST(BedFormats, BadLiggghtsFilesAreRefusedNamingTheLine) {
   const fs::path root = fs::temp_directory_path() / "soilbin_bed_formats_bad";
   fs::remove_all(root);
   fs::create_directories(root);
-  std::ofstream(root / "scene.toml") << "[bin]\nlength = 0.30\nwidth = 0.20\n[bed]\nheight = 0.10\nfrom = \"bad.bed\"\n"
-                                     << "[cache]\ndir = \"" << (root / "cache").string() << "\"\n";
+  soilbin::testing::write_bed_reading_scene(root, "bad.bed");
   const std::string head = "LIGGGHTS data file\n\n2 atoms\n1 atom types\n\n", atoms = "Atoms # granular\n\n";
   const std::string one = "1 1 0.02 2760 0.1 0 0.05\n", two = "2 1 0.02 2760 0.2 0 0.05\n";
   const std::string dump = "ITEM: TIMESTEP\n5\nITEM: NUMBER OF ATOMS\n3\nITEM: BOX BOUNDS ff ff ff\n0 1\n-1 1\n0 1\n";
@@ -185,19 +184,14 @@ TEST(BedFormats, BadLiggghtsFilesAreRefusedNamingTheLine) {
        "bad.bed:14: a second velocity of atom 1 (the first on line 13)"},
       {"x y z r\n0.1 0 0.05 0.01\n", "bad.bed: not a bed file soilbin reads"},
   };
-  const std::string exe = SOILBIN_EXE, log = (root / "log.txt").string();
+  const std::string log = (root / "log.txt").string();
   for (const auto& [text, message] : cases) {
-    std::ofstream(root / "bad.bed") << text;
-    EXPECT_NE(soilbin::testing::wait_for(soilbin::testing::spawn(
-                  {exe, "bed", (root / "scene.toml").string(), "--quiet", "--out", (root / "bed").string()}, 0, log)), 0)
-        << message;
+    EXPECT_NE(soilbin::testing::bed_from_text(root, "bad.bed", text, log), 0) << message;
     EXPECT_NE(soilbin::testing::slurp(log).find(message), std::string::npos)
         << "expected '" << message << "' in: " << soilbin::testing::slurp(log);
   }
   // A well-formed data file is read (its two spheres, bonded by the rule).
-  std::ofstream(root / "bad.bed") << head << atoms << one << two;
-  EXPECT_EQ(soilbin::testing::wait_for(soilbin::testing::spawn(
-                {exe, "bed", (root / "scene.toml").string(), "--quiet", "--out", (root / "bed").string()}, 0, log)), 0)
+  EXPECT_EQ(soilbin::testing::bed_from_text(root, "bad.bed", head + atoms + one + two, log), 0)
       << soilbin::testing::slurp(log);
   fs::remove_all(root);
 }
