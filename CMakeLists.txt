@@ -41,6 +41,18 @@ if(SOILBIN_SANITIZE)
   add_link_options(-fsanitize=${SOILBIN_SANITIZE})
 endif()
 
+# Each library sees only the folders of the libraries it links, so that a wrong include
+# (geometry/ reaching into sim/, say) fails to compile. A folder is exported as
+# build/include/<folder>/<folder>, a link to the source folder, so includes keep their
+# "folder/file.hpp" form. The layers, leaf first: core (header-only), geometry, sim, render, app.
+function(soilbin_export_folder target scope folder)
+  set(root ${CMAKE_BINARY_DIR}/include/${folder})
+  file(MAKE_DIRECTORY ${root})
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${folder} ${root}/${folder} SYMBOLIC)
+  target_include_directories(${target} ${scope} ${root})
+endfunction()
+
+add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(sim)
 add_subdirectory(render)

@@ -8,8 +8,9 @@
 
 #include "app/bed_import.hpp"
 #include "app/progress.hpp"
+#include "core/atomic_file.hpp"
+#include "core/hash.hpp"
 #include "sim/checkpoint.hpp"
-#include "sim/hash.hpp"
 #include "sim/measure.hpp"
 #include "sim/timestep.hpp"
 

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "core/atomic_file.hpp"
+#include "core/constants.hpp"
 #include "sim/checkpoint.hpp"
 
 namespace soilbin {
@@ -13,7 +15,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // Numbers as text that reads back to the same double.
 std::string num(double v) {
@@ -74,7 +75,7 @@ std::vector<std::string> export_liggghts(const std::string& path, const Data& d,
                     num(top) + " zlo zhi\n\nAtoms\n\n";
   for (std::size_t k = 0; k < p.size(); ++k) {
     const double r = p.radius[k];
-    const double density = p.inv_mass[k] > 0.0 ? 1.0 / p.inv_mass[k] / (4.0 / 3.0 * kPi * r * r * r) : 0.0;
+    const double density = p.inv_mass[k] > 0.0 ? 1.0 / p.inv_mass[k] / sphere_volume(r) : 0.0;
     const Vec3& x = p.position[k];
     out += std::to_string(p.id[k] + 1) + " 1 " + num(2.0 * r) + " " + num(density) + " " + num(x.x()) + " " + num(x.y()) +
            " " + num(x.z()) + "\n";

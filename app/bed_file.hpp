@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/vec.hpp"
+#include "core/vec.hpp"
 
 namespace soilbin {
 

@@ -5,8 +5,9 @@
 #include <iterator>
 
 #include "app/output_folder.hpp"
+#include "core/atomic_file.hpp"
+#include "core/hash.hpp"
 #include "sim/checkpoint.hpp"
-#include "sim/hash.hpp"
 
 namespace soilbin {
 

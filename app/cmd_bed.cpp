@@ -9,11 +9,12 @@
 #include "app/bed_cache.hpp"
 #include "app/bed_export.hpp"
 #include "app/commands.hpp"
+#include "app/resources.hpp"
 #include "app/scene.hpp"
+#include "core/atomic_file.hpp"
 #include "sim/bed_builder.hpp"
 #include "sim/checkpoint.hpp"
 #include "sim/measure.hpp"
-#include "app/resources.hpp"
 #include "sim/timestep.hpp"
 
 namespace soilbin {

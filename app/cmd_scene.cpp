@@ -10,6 +10,7 @@
 
 #include "app/commands.hpp"
 #include "app/scene.hpp"
+#include "core/atomic_file.hpp"
 #include "sim/checkpoint.hpp"
 
 namespace soilbin {

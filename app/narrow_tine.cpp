@@ -7,14 +7,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/constants.hpp"
+
 namespace soilbin {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kGravity = 9.81;
 
-double radians(double deg) { return deg * kPi / 180.0; }
 double cot(double x) { return std::cos(x) / std::sin(x); }
 
 void check(const Tine& t, const SoilStrength& s) {
@@ -107,7 +107,7 @@ int run_estimate_command(const EstimateOptions& o) {
   soil.cohesion = o.cohesion_kpa * 1e3;
   soil.unit_weight = o.density * kGravity;
   if (!(o.tool_friction >= 0.0)) throw std::invalid_argument("--tool-friction must be >= 0");
-  soil.tool_friction_deg = std::atan(o.tool_friction) * 180.0 / kPi;
+  soil.tool_friction_deg = degrees(std::atan(o.tool_friction));
   if (soil.tool_friction_deg > soil.friction_deg) soil.tool_friction_deg = soil.friction_deg;  // slides in the soil
   const TineEstimate e = narrow_tine_draft(o.tine, soil);
   const TineEstimate full = crescent_draft(o.tine, soil);

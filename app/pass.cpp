@@ -23,8 +23,9 @@
 #include "app/scene_tool.hpp"
 #include "app/vtk.hpp"
 #include "app/vtk_xml.hpp"
+#include "core/atomic_file.hpp"
+#include "core/hash.hpp"
 #include "sim/checkpoint.hpp"
-#include "sim/hash.hpp"
 #include "sim/snapshot.hpp"
 #include "sim/timestep.hpp"
 

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/atomic_file.hpp"
 #include "render/plot.hpp"
 #include "sim/checkpoint.hpp"
 

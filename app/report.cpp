@@ -8,8 +8,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "app/study.hpp"
 #include "app/scene_tool.hpp"
+#include "app/study.hpp"
+#include "core/atomic_file.hpp"
 #include "render/plot.hpp"
 #include "render/tool_image.hpp"
 #include "sim/checkpoint.hpp"

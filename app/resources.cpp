@@ -15,6 +15,7 @@
 
 #include "app/bed_cache.hpp"
 #include "app/scene_tool.hpp"
+#include "core/constants.hpp"
 #include "sim/timestep.hpp"
 
 namespace soilbin {
@@ -77,7 +78,7 @@ double time_step(const Scene& s, double factor) {
 ResourceEstimate estimate_resources(const Scene& s, bool with_pass, int threads, const std::string& out_dir) {
   ResourceEstimate e;
   e.threads = threads > 0 ? threads : omp_get_max_threads();
-  const double sphere = M_PI / 6.0 * std::pow(s.bed.diameter, 3.0);
+  const double sphere = kPi / 6.0 * std::pow(s.bed.diameter, 3.0);
   e.particles = s.bed.particles > 0
                     ? s.bed.particles
                     : static_cast<std::size_t>((1.0 - s.bed.porosity) * s.bed.bin.length * s.bed.bin.width * s.bed.height / sphere);

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "app/output_folder.hpp"
+#include "core/constants.hpp"
 #include "sim/bed_builder.hpp"
 
 namespace soilbin {
@@ -23,8 +24,7 @@ Scene soil_test_scene(const Scene& scene, double length, double width, double he
   double porosity = b.porosity;
   if (b.particles > 0) {
     // The mean volume of a sphere of uniform diameter in d (1 +- s): pi/6 d^3 (1 + s^2).
-    const double pi = 3.14159265358979323846;
-    const double mean_volume = pi / 6.0 * b.diameter * b.diameter * b.diameter * (1.0 + b.diameter_spread * b.diameter_spread);
+    const double mean_volume = kPi / 6.0 * b.diameter * b.diameter * b.diameter * (1.0 + b.diameter_spread * b.diameter_spread);
     porosity = 1.0 - static_cast<double>(b.particles) * mean_volume / (b.bin.length * b.bin.width * b.height);
   }
   t.bed.bin.length = length;
@@ -57,7 +57,7 @@ MohrCoulombFit fit_mohr_coulomb(const std::vector<double>& sigma, const std::vec
   if (sxx <= 0) return f;
   f.tan_phi = sxy / sxx;
   f.cohesion = my - f.tan_phi * mx;
-  f.phi_deg = std::atan(f.tan_phi) * 180.0 / 3.14159265358979323846;
+  f.phi_deg = degrees(std::atan(f.tan_phi));
   double rss = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const double e = tau[k] - (f.cohesion + f.tan_phi * sigma[k]);

@@ -16,6 +16,8 @@
 #include "app/pass.hpp"
 #include "app/progress.hpp"
 #include "app/soiltest.hpp"
+#include "core/atomic_file.hpp"
+#include "core/constants.hpp"
 #include "geometry/shapes.hpp"
 #include "render/plot.hpp"
 #include "sim/checkpoint.hpp"
@@ -27,7 +29,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kHalfAngle = 15.0;      // degrees: a 30-degree cone
 constexpr double kShaftRatio = 0.783;    // shaft / base diameter, as the standard's 15.88 / 20.27 mm
 
@@ -37,7 +38,7 @@ std::string run_cone_test(const Scene& scene, const SoilTestOptions& o, const st
   const auto t0 = std::chrono::steady_clock::now();
   const double d = scene.bed.diameter;
   const double radius = 0.5 * o.base_diameters * d;
-  const double cone_height = radius / std::tan(kHalfAngle * kPi / 180.0);
+  const double cone_height = radius / std::tan(radians(kHalfAngle));
   const double deepest = o.depth > 0 ? o.depth : 0.45;  // base depth, m
   const double speed = o.speed > 0 ? o.speed : 0.1;
   // The bin: the cone's tip stops three diameters above the floor; six base diameters across.

@@ -18,6 +18,7 @@
 #include "app/pass.hpp"
 #include "app/progress.hpp"
 #include "app/soiltest.hpp"
+#include "core/atomic_file.hpp"
 #include "geometry/shapes.hpp"
 #include "render/plot.hpp"
 #include "sim/checkpoint.hpp"

@@ -24,6 +24,7 @@
 #include "app/pass.hpp"
 #include "app/resources.hpp"
 #include "app/scene.hpp"
+#include "core/atomic_file.hpp"
 #include "render/plot.hpp"
 #include "sim/checkpoint.hpp"
 

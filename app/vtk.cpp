@@ -4,6 +4,7 @@
 #include <cstring>
 #include <string>
 
+#include "core/atomic_file.hpp"
 #include "sim/checkpoint.hpp"
 
 namespace soilbin {

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/atomic_file.hpp"
 #include "sim/checkpoint.hpp"
 #include "sim/snapshot.hpp"
 

@@ -21,8 +21,10 @@
 #include "app/bed_export.hpp"
 #include "app/scene_tool.hpp"
 #include "bench/carve_tool.hpp"
+#include "core/constants.hpp"
 #include "geometry/stl.hpp"
 #include "sim/checkpoint.hpp"
+#include "sim/springs.hpp"
 #include "sim/timestep.hpp"
 
 using namespace soilbin;
@@ -81,7 +83,7 @@ void write_liggghts(const Start& s, const fs::path& dir) {
     for (int c = 0; c < 3; ++c) {
       const Vec3 e1 = placed.corner(f, (c + 1) % 3) - placed.corner(f, c);
       const Vec3 e2 = placed.corner(f, (c + 2) % 3) - placed.corner(f, c);
-      smallest = std::min(smallest, std::atan2(e1.cross(e2).norm(), e1.dot(e2)) * 180.0 / M_PI);
+      smallest = std::min(smallest, std::atan2(e1.cross(e2).norm(), e1.dot(e2)) * 180.0 / kPi);
     }
     if (smallest < 0.1) ++slivers;
     else for_liggghts.faces.push_back(placed.faces[f]);

@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "app/bed_cache.hpp"
+#include "core/hash.hpp"
 #include "sim/checkpoint.hpp"
-#include "sim/hash.hpp"
 #include "sim/measure.hpp"
 #include "sim/timestep.hpp"
 

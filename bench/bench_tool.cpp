@@ -17,8 +17,8 @@
 #include "app/bed_cache.hpp"
 #include "app/scene_tool.hpp"
 #include "bench/carve_tool.hpp"
+#include "core/hash.hpp"
 #include "sim/checkpoint.hpp"
-#include "sim/hash.hpp"
 #include "sim/measure.hpp"
 #include "sim/timestep.hpp"
 

@@ -11,8 +11,8 @@ add_library(soilbin_geometry STATIC
   triangle_index.cpp
   disturbed_area.cpp
 )
-target_include_directories(soilbin_geometry PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(soilbin_geometry PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)
+soilbin_export_folder(soilbin_geometry PUBLIC geometry)
+target_link_libraries(soilbin_geometry PUBLIC soilbin_core PRIVATE CGAL::CGAL)
 # CI's sanitized tree (-DSOILBIN_SANITIZE_CGAL=OFF) compiles the CGAL units without the
 # sanitizers: CGAL's templates instrumented cost half of that tree's build (mesh_cgal.cpp alone
 # 150 s at -O1), and our code in them is thin glue over CGAL. Everything else stays sanitized.

@@ -9,6 +9,7 @@
 #include <map>
 #include <numeric>
 
+#include "core/constants.hpp"
 #include "geometry/disturbed_area.hpp"
 
 namespace soilbin {
@@ -33,7 +34,7 @@ DisturbedRegion disturbed_region(const std::vector<Vec2>& centres, double partic
   DisturbedRegion region;
   if (centres.size() < 3) {
     region.components = centres.size();
-    region.area = static_cast<double>(centres.size()) * 3.14159265358979323846 * particle_radius * particle_radius;
+    region.area = static_cast<double>(centres.size()) * kPi * particle_radius * particle_radius;
     return region;
   }
   std::vector<K::Point_2> points;
@@ -66,7 +67,7 @@ DisturbedRegion disturbed_region(const std::vector<Vec2>& centres, double partic
   }
   const double widen = 0.5 * std::sqrt(3.0) * particle_radius;
   region.area = region.core_area + region.perimeter * widen +
-                static_cast<double>(region.components) * 3.14159265358979323846 * widen * widen;
+                static_cast<double>(region.components) * kPi * widen * widen;
   return region;
 }
 

@@ -4,7 +4,7 @@
 #include <array>
 #include <vector>
 
-#include "sim/vec.hpp"
+#include "core/vec.hpp"
 
 namespace soilbin {
 

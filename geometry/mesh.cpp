@@ -4,6 +4,8 @@
 #include <cmath>
 #include <map>
 
+#include "core/constants.hpp"
+
 namespace soilbin {
 
 Vec3 TriangleMesh::face_normal(std::size_t f) const {
@@ -43,7 +45,7 @@ bool TriangleMesh::contains(const Vec3& p) const {
     const double la = a.norm(), lb = b.norm(), lc = c.norm();
     total += 2.0 * std::atan2(a.dot(b.cross(c)), la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la);
   }
-  return total > 2.0 * 3.14159265358979323846;
+  return total > 2.0 * kPi;
 }
 
 void TriangleMesh::transform(const Eigen::Matrix3d& rotation, const Vec3& translation) {

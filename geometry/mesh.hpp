@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/vec.hpp"
+#include "core/vec.hpp"
 
 namespace soilbin {
 

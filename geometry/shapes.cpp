@@ -5,6 +5,8 @@
 #include <tuple>
 #include <vector>
 
+#include "core/constants.hpp"
+
 namespace soilbin {
 
 TriangleMesh box_mesh(const Vec3& lo, const Vec3& hi) {
@@ -66,8 +68,7 @@ TriangleMesh penetrometer_mesh(double base_radius, double half_angle_deg, double
                                int segments) {
   if (!(shaft_radius > 0.0 && shaft_radius <= base_radius) || segments < 3)
     throw GeometryError("penetrometer: the shaft must be thinner than the cone's base, with 3 or more facets");
-  const double pi = 3.14159265358979323846;
-  const double base_z = base_radius / std::tan(half_angle_deg * pi / 180.0);
+  const double base_z = base_radius / std::tan(half_angle_deg * kPi / 180.0);
   if (!(top > base_z)) throw GeometryError("penetrometer: the shaft's top must lie above the cone's base");
   TriangleMesh m;
   const Index apex = 0;
@@ -77,7 +78,7 @@ TriangleMesh penetrometer_mesh(double base_radius, double half_angle_deg, double
   auto ring = [&](double r, double z) {
     const Index first = static_cast<Index>(m.vertices.size());
     for (int k = 0; k < segments; ++k) {
-      const double a = 2.0 * pi * k / segments;
+      const double a = 2.0 * kPi * k / segments;
       m.vertices.emplace_back(r * std::cos(a), r * std::sin(a), z);
     }
     return first;

@@ -3,13 +3,13 @@
 #include <cmath>
 #include <vector>
 
+#include "core/constants.hpp"
 #include "geometry/mesh_ops.hpp"
 
 namespace soilbin {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 double rad(double deg) { return deg * kPi / 180.0; }
 
 // A bar of rectangular section (thickness across y, chord in the x-z plane) swept along a

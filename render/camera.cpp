@@ -4,11 +4,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/constants.hpp"
+
 namespace soilbin {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 Eigen::Matrix4d look_at(const Vec3& eye, const Vec3& target, const Vec3& up) {
   const Vec3 back = (eye - target).normalized();

@@ -7,7 +7,7 @@
 #include <limits>
 #include <string>
 
-#include "sim/vec.hpp"
+#include "core/vec.hpp"
 
 namespace soilbin {
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/constants.hpp"
+
 namespace soilbin {
 
 namespace {
@@ -26,10 +28,9 @@ std::array<double, 3> colormap(double t) {
   t = std::clamp(t, 0.0, 1.0);
   // Lightness evenly from 22 to 92; hue turning from blue-violet (290 deg) to yellow (95 deg)
   // through teal and green, chroma peaking in the middle.
-  const double pi = 3.14159265358979323846;
   const double l = 22.0 + 70.0 * t;
-  const double hue = (290.0 - 195.0 * t) * pi / 180.0;
-  const double chroma = 38.0 + 40.0 * std::sin(pi * t) + 10.0 * t;
+  const double hue = (290.0 - 195.0 * t) * kPi / 180.0;
+  const double chroma = 38.0 + 40.0 * std::sin(kPi * t) + 10.0 * t;
   return lab_to_srgb(l, chroma * std::cos(hue), chroma * std::sin(hue));
 }
 

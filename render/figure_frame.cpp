@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <stdexcept>
 
+#include "core/constants.hpp"
 #include "render/annotate.hpp"
 #include "render/colormap.hpp"
 
@@ -17,7 +18,6 @@ using annotate::tick_label;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 void draw_axes(cairo_t* c, const FrameLayout& l, const FrameAxes& a) {
   const int pw = l.image_width(), ph = l.image_height();

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/vec.hpp"
+#include "core/vec.hpp"
 
 namespace soilbin {
 

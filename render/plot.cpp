@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "core/constants.hpp"
 #include "render/annotate.hpp"
 
 namespace soilbin {
@@ -90,7 +91,7 @@ void draw_plot(const Plot& p, const std::string& png_path) {
   text(c, 0.5 * (left + right), p.height - 22.0, p.x_label, 0.5, 1.0);
   cairo_save(c);
   cairo_translate(c, 24, 0.5 * (top + bottom));
-  cairo_rotate(c, -M_PI / 2);
+  cairo_rotate(c, -kPi / 2);
   text(c, 0, 0, p.y_label, 0.5, 0.5);
   cairo_restore(c);
   cairo_set_font_size(c, 20);
@@ -115,7 +116,7 @@ void draw_plot(const Plot& p, const std::string& png_path) {
     cairo_stroke(c);
     if (ser.markers)
       for (std::size_t k = 0; k < ser.x.size(); ++k) {
-        cairo_arc(c, X(ser.x[k]), Y(ser.y[k]), 4.5, 0, 2 * M_PI);
+        cairo_arc(c, X(ser.x[k]), Y(ser.y[k]), 4.5, 0, 2 * kPi);
         cairo_fill(c);
       }
     cairo_set_line_width(c, 2.0);  // two pixels on a whole-pixel centre: crisp, in the series' own colour

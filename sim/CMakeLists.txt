@@ -17,5 +17,5 @@ add_library(soilbin_sim STATIC
   walls.cpp
   world.cpp
 )
-target_include_directories(soilbin_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(soilbin_sim PUBLIC soilbin_geometry Eigen3::Eigen OpenMP::OpenMP_CXX)
+soilbin_export_folder(soilbin_sim PUBLIC sim)
+target_link_libraries(soilbin_sim PUBLIC soilbin_core soilbin_geometry)

@@ -3,8 +3,8 @@
 // instead of two keeps a particle's state in cache between the sum and the update.
 #include <cmath>
 
+#include "core/parallel.hpp"
 #include "sim/gather.hpp"
-#include "sim/parallel.hpp"
 #include "sim/world.hpp"
 
 namespace soilbin {

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/constants.hpp"
 #include "sim/checkpoint.hpp"
 #include "sim/measure.hpp"
 #include "sim/timestep.hpp"
@@ -15,7 +16,6 @@ namespace soilbin {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // Bump when the procedure changes, so that cached beds made the old way are not reused.
 constexpr int kBedAlgorithmVersion = 5;  // 4: partial list builds while settling; 5: reorder counted in steps
 
@@ -161,7 +161,7 @@ BedReport build_bed(const BedSpec& spec, Model& model, Data& d, const BedProgres
   double solid = 0.0;
   for (double& r : radii) {
     r = mean_r * (1.0 + spec.diameter_spread * (2.0 * uniform01(rng) - 1.0));
-    solid += 4.0 / 3.0 * kPi * r * r * r;
+    solid += sphere_volume(r);
   }
   const double fraction = solid / volume;
   if (fraction > 0.70)

@@ -5,14 +5,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/constants.hpp"
 #include "sim/bond_beam.hpp"
 #include "sim/contact_list.hpp"
 #include "sim/model.hpp"
+#include "sim/springs.hpp"
 
 namespace soilbin {
 
 inline BondBeam make_bond_beam(const BondParams& bp, double r_i, double r_j) {
-  constexpr double kPi = 3.14159265358979323846;
   const double r_bar = bp.radius_multiplier * std::min(r_i, r_j);
   const double inv_r = 1.0 / r_bar;
   const double area = kPi * r_bar * r_bar;

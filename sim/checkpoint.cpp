@@ -10,8 +10,9 @@
 #include <stdexcept>
 #include <type_traits>
 
-#include "sim/binary_io.hpp"
-#include "sim/hash.hpp"
+#include "core/atomic_file.hpp"
+#include "core/binary_io.hpp"
+#include "core/hash.hpp"
 
 namespace soilbin {
 
@@ -23,22 +24,6 @@ template <class T>
 std::size_t count_of(const std::vector<T>& v) { return v.size(); }
 
 }  // namespace
-
-void write_file_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-  FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
-  // The first failure's errno (a full disk says so at the write, the flush or the sync).
-  int err = 0;
-  if (std::fwrite(text.data(), 1, text.size(), f) != text.size() || std::fflush(f) != 0 || ::fsync(fileno(f)) != 0)
-    err = errno ? errno : EIO;
-  if (std::fclose(f) != 0 && err == 0) err = errno ? errno : EIO;
-  if (err == 0 && std::rename(tmp.c_str(), path.c_str()) != 0) err = errno;
-  if (err != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write " + path + ": " + std::strerror(err));
-  }
-}
 
 void save_checkpoint(const std::string& path, const Data& d, std::uint64_t model_key, const std::string& extra) {
   BinaryWriter w;

@@ -18,7 +18,4 @@ void save_checkpoint(const std::string& path, const Data& data, std::uint64_t mo
 // another version, or (model_key != 0) made for another model. `extra` receives the blob.
 Data load_checkpoint(const std::string& path, std::uint64_t model_key = 0, std::string* extra = nullptr);
 
-// Writes `text` to `path` atomically (used for every output file).
-void write_file_atomically(const std::string& path, const std::string& text);
-
 }  // namespace soilbin

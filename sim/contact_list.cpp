@@ -4,7 +4,7 @@
 
 #include <stdexcept>
 
-#include "sim/parallel.hpp"
+#include "core/parallel.hpp"
 
 namespace soilbin {
 

@@ -4,9 +4,9 @@
 // pair results in a fixed order (deterministic for any thread count).
 #include <vector>
 
+#include "core/vec.hpp"
 #include "sim/bond_beam.hpp"
 #include "sim/contact_model.hpp"
-#include "sim/vec.hpp"
 
 namespace soilbin {
 

@@ -3,7 +3,8 @@
 // walls and tools so that each kind of contact obeys exactly the same physics.
 #include <cmath>
 
-#include "sim/vec.hpp"
+#include "core/vec.hpp"
+#include "sim/springs.hpp"
 
 namespace soilbin {
 

@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/parallel.hpp"
+#include "core/constants.hpp"
+#include "core/parallel.hpp"
+#include "sim/springs.hpp"
 
 namespace soilbin {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 }
 
 double kinetic_energy(const Data& d) {
@@ -105,7 +106,7 @@ double solid_volume(const Data& d) {
   const Particles& p = d.particles;
   return deterministic_sum(p.size(), [&](std::size_t k) {
     const double r = p.radius[k];
-    return 4.0 / 3.0 * kPi * r * r * r;
+    return sphere_volume(r);
   });
 }
 

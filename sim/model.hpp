@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "core/vec.hpp"
 #include "sim/tool.hpp"
-#include "sim/vec.hpp"
 
 namespace soilbin {
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "sim/parallel.hpp"
+#include "core/parallel.hpp"
 #include "sim/world.hpp"
 
 namespace soilbin {

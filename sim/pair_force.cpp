@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/parallel.hpp"
 #include "sim/bond_model.hpp"
 #include "sim/contact_model.hpp"
 #include "sim/pair_kernel.hpp"
-#include "sim/parallel.hpp"
+#include "sim/springs.hpp"
 #include "sim/world.hpp"
 
 namespace soilbin {

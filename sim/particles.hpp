@@ -2,7 +2,8 @@
 // Per-particle state, laid out as arrays (one array per quantity) for the hot loops.
 #include <vector>
 
-#include "sim/vec.hpp"
+#include "core/constants.hpp"
+#include "core/vec.hpp"
 
 namespace soilbin {
 
@@ -51,7 +52,7 @@ struct Particles {
     position[i] = x;
     start[i] = x;
     radius[i] = r;
-    const double mass = density * 4.0 / 3.0 * 3.14159265358979323846 * r * r * r;
+    const double mass = density * 4.0 / 3.0 * kPi * r * r * r;
     inv_mass[i] = 1.0 / mass;
     inv_inertia[i] = 1.0 / (0.4 * mass * r * r);
     kn[i] = kn_;

@@ -5,9 +5,10 @@
 #include <limits>
 #include <iterator>
 
-#include "sim/binary_io.hpp"
+#include "core/atomic_file.hpp"
+#include "core/binary_io.hpp"
+#include "core/hash.hpp"
 #include "sim/checkpoint.hpp"
-#include "sim/hash.hpp"
 
 namespace soilbin {
 

@@ -8,6 +8,7 @@
 
 #include "sim/bond_model.hpp"
 #include "sim/contact_model.hpp"
+#include "sim/springs.hpp"
 
 namespace soilbin {
 

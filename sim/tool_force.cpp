@@ -5,8 +5,9 @@
 
 #include <algorithm>
 
+#include "core/parallel.hpp"
 #include "sim/contact_model.hpp"
-#include "sim/parallel.hpp"
+#include "sim/springs.hpp"
 #include "sim/world.hpp"
 
 namespace soilbin {

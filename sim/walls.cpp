@@ -1,8 +1,9 @@
 // The bin's walls: infinite planes, each with its own stiffness and friction.
 #include <cmath>
 
+#include "core/parallel.hpp"
 #include "sim/contact_model.hpp"
-#include "sim/parallel.hpp"
+#include "sim/springs.hpp"
 #include "sim/world.hpp"
 
 namespace soilbin {

@@ -1,4 +1,4 @@
-#include "sim/parallel.hpp"
+#include "core/parallel.hpp"
 #include "sim/world.hpp"
 
 #include <omp.h>

@@ -40,6 +40,7 @@ add_executable(soilbin_tests
 )
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO_TESTS REQUIRED IMPORTED_TARGET cairo)
+soilbin_export_folder(soilbin_tests PRIVATE tests)
 target_link_libraries(soilbin_tests PRIVATE soilbin_cli soilbin_sim soilbin_render PkgConfig::CAIRO_TESTS GTest::gtest_main)
 target_compile_definitions(soilbin_tests PRIVATE SOILBIN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                  SOILBIN_SCENES="${PROJECT_SOURCE_DIR}/scenes"

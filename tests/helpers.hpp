@@ -4,14 +4,13 @@
 #include <cstring>
 #include <vector>
 
+#include "core/constants.hpp"
 #include "sim/measure.hpp"
 #include "sim/model.hpp"
 #include "sim/timestep.hpp"
 #include "sim/world.hpp"
 
 namespace soilbin::testing {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // A model with no walls, no gravity and no damping: tests switch on what they need.
 inline Model bare_model() {

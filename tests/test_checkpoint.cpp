@@ -7,8 +7,8 @@
 #include <fstream>
 #include <iterator>
 
+#include "core/parallel.hpp"
 #include "sim/checkpoint.hpp"
-#include "sim/parallel.hpp"
 #include "tests/small_bed.hpp"
 
 using namespace soilbin;

@@ -5,7 +5,7 @@
 
 #include <cstring>
 
-#include "sim/parallel.hpp"
+#include "core/parallel.hpp"
 #include "tests/small_bed.hpp"
 
 using namespace soilbin;

@@ -6,13 +6,14 @@
 
 #include <cmath>
 
+#include "core/constants.hpp"
+
 #include "geometry/disturbed_area.hpp"
 
 using namespace soilbin;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kR = 0.01;  // particle radius: touching discs on a hexagonal lattice
 
 double cells(std::size_t n) { return static_cast<double>(n) * 2.0 * std::sqrt(3.0) * kR * kR; }

@@ -9,8 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/parallel.hpp"
 #include "sim/contact_list.hpp"
-#include "sim/parallel.hpp"
 
 using namespace soilbin;
 

@@ -4,12 +4,13 @@
 
 #include <cmath>
 
+#include "core/constants.hpp"
+
 #include "app/narrow_tine.hpp"
 
 namespace soilbin {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 double kp(double phi_deg) { return std::pow(std::tan((45.0 + phi_deg / 2.0) * kPi / 180.0), 2); }
 
 TEST(NarrowTine, SmoothVerticalWallGivesRankinePassiveFactors) {

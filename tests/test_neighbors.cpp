@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <utility>
 
-#include "sim/parallel.hpp"
+#include "core/parallel.hpp"
 #include "tests/small_bed.hpp"
 
 using namespace soilbin;

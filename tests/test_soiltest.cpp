@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "app/soiltest.hpp"
+#include "core/constants.hpp"
 #include "geometry/mesh_ops.hpp"
 #include "geometry/shapes.hpp"
 #include "tests/cli_helpers.hpp"
@@ -21,8 +22,6 @@ namespace fs = std::filesystem;
 using namespace soilbin;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 int run(const std::string& args) { return soilbin::testing::run_soilbin(args); }
 using soilbin::testing::slurp;

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "geometry/mesh_ops.hpp"
+#include "core/constants.hpp"
 #include "geometry/subsoiler.hpp"
 #include "tests/mesh_helpers.hpp"
 
@@ -14,7 +15,7 @@ using namespace soilbin::testing;
 namespace {
 
 const char* kKinds[] = {"T1", "T2", "T3", "T4", "arc"};
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = kPi / 180.0;
 
 struct Box {
   Vec3 lo, hi;

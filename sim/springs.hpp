@@ -1,15 +1,10 @@
 #pragma once
-// Small vocabulary shared by the whole engine.
-#include <Eigen/Core>
-#include <Eigen/Geometry>  // cross products
+// Two small laws of linear springs shared by the contact and bond models.
 #include <cmath>
-#include <cstdint>
+
+#include "core/vec.hpp"
 
 namespace soilbin {
-
-using Vec2 = Eigen::Vector2d;
-using Vec3 = Eigen::Vector3d;
-using Index = std::uint32_t;
 
 // Springs in series: the contact of two particles whose own stiffnesses are a and b.
 inline double in_series(double a, double b) { return (a + b) > 0.0 ? a * b / (a + b) : 0.0; }
