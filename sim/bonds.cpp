@@ -39,21 +39,10 @@ std::size_t install_bonds(const Model& model, Data& d, double gap_tolerance) {
 
 void drop_broken_bonds(Data& d) {
   BondList& b = d.bonds;
-  std::size_t keep = 0;
-  for (std::size_t k = 0; k < b.size(); ++k) {
-    if (!b.intact[k]) continue;
-    if (keep != k) {
-      b.i[keep] = b.i[k];
-      b.j[keep] = b.j[k];
-      b.normal_force[keep] = b.normal_force[k];
-      b.shear_force[keep] = b.shear_force[k];
-      b.twist_moment[keep] = b.twist_moment[k];
-      b.bend_moment[keep] = b.bend_moment[k];
-      b.intact[keep] = 1;
-    }
-    ++keep;
-  }
-  b.resize(keep);
+  std::vector<std::size_t> intact;
+  for (std::size_t k = 0; k < b.size(); ++k)
+    if (b.intact[k]) intact.push_back(k);
+  if (intact.size() != b.size()) take_rows(b, intact, "bond");
 }
 
 void sort_bonds(Data& d) {
@@ -67,13 +56,7 @@ void sort_bonds(Data& d) {
   std::sort(order.begin(), order.end(), less);
   std::vector<std::int32_t> new_of(b.size());
   for (std::size_t k = 0; k < order.size(); ++k) new_of[order[k]] = static_cast<std::int32_t>(k);
-  auto permute = [&](auto& v) {
-    std::remove_reference_t<decltype(v)> out(v.size());
-    for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[order[k]];
-    v.swap(out);
-  };
-  permute(b.i); permute(b.j); permute(b.normal_force); permute(b.shear_force);
-  permute(b.twist_moment); permute(b.bend_moment); permute(b.intact);
+  take_rows(b, order, "bond");
   for (auto& k : d.pairs.bond)
     if (k >= 0) k = new_of[static_cast<std::size_t>(k)];
 }

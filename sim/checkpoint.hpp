@@ -18,4 +18,8 @@ void save_checkpoint(const std::string& path, const Data& data, std::uint64_t mo
 // another version, or (model_key != 0) made for another model. `extra` receives the blob.
 Data load_checkpoint(const std::string& path, std::uint64_t model_key = 0, std::string* extra = nullptr);
 
+// The saved lists' arrays, one line each (list.array, bytes per entry, role): the format
+// kCheckpointVersion stands for (tests/test_checkpoint.cpp keeps the two together).
+std::string state_layout();
+
 }  // namespace soilbin

@@ -7,6 +7,7 @@
 #include "core/vec.hpp"
 #include "sim/bond_beam.hpp"
 #include "sim/contact_model.hpp"
+#include "sim/state_arrays.hpp"
 
 namespace soilbin {
 
@@ -53,10 +54,24 @@ struct PairList {
   std::uint32_t law_classes = 0;
 
   std::size_t size() const { return i.size(); }
+  // The arrays, once (sim/state_arrays.hpp); the order is the checkpoint's. The pair's bond
+  // is re-attached from the bond list at every build.
+  template <class Self, class Visit>
+  static void each_array(Self& l, Visit&& visit) {
+    visit("i", l.i, Index{0}, Role::kState);
+    visit("j", l.j, Index{0}, Role::kState);
+    visit("shear", l.shear, Vec3(Vec3::Zero()), Role::kState);
+    visit("bond", l.bond, std::int32_t{-1}, Role::kLink);
+    visit("normal_force", l.normal_force, 0.0, Role::kPerStep);
+    visit("result", l.result, PairResult{}, Role::kPerStep);
+  }
   void resize(std::size_t n) {
-    i.resize(n); j.resize(n); bond.resize(n, -1); shear.resize(n, Vec3::Zero());
-    normal_force.resize(n, 0.0); result.resize(n);
+    resize_arrays(*this, n);
+    forget_laws();
+  }
+  void forget_laws() {
     law.clear();
+    law_classes = 0;
   }
   void clear() { resize(0); }
 };
@@ -70,10 +85,15 @@ struct WallContactList {
   std::vector<PairResult> result;   // torque_on_j unused
 
   std::size_t size() const { return particle.size(); }
-  void resize(std::size_t n) {
-    particle.resize(n); wall.resize(n); shear.resize(n, Vec3::Zero());
-    normal_force.resize(n, 0.0); result.resize(n);
+  template <class Self, class Visit>
+  static void each_array(Self& l, Visit&& visit) {
+    visit("particle", l.particle, Index{0}, Role::kState);
+    visit("wall", l.wall, Index{0}, Role::kState);
+    visit("shear", l.shear, Vec3(Vec3::Zero()), Role::kState);
+    visit("normal_force", l.normal_force, 0.0, Role::kPerStep);
+    visit("result", l.result, PairResult{}, Role::kPerStep);
   }
+  void resize(std::size_t n) { resize_arrays(*this, n); }
 };
 
 // Parallel bonds, i < j, kept sorted by (i, j) at every list build (sort_bonds); a broken
@@ -89,10 +109,18 @@ struct BondList {
   std::size_t broken_total = 0;       // bonds broken since installation
 
   std::size_t size() const { return i.size(); }
-  void resize(std::size_t n) {
-    i.resize(n); j.resize(n); normal_force.resize(n, 0.0); shear_force.resize(n, Vec3::Zero());
-    twist_moment.resize(n, 0.0); bend_moment.resize(n, Vec3::Zero()); intact.resize(n, 1);
+  template <class Self, class Visit>
+  static void each_array(Self& l, Visit&& visit) {
+    const Vec3 zero = Vec3::Zero();
+    visit("i", l.i, Index{0}, Role::kState);
+    visit("j", l.j, Index{0}, Role::kState);
+    visit("normal_force", l.normal_force, 0.0, Role::kState);
+    visit("shear_force", l.shear_force, zero, Role::kState);
+    visit("twist_moment", l.twist_moment, 0.0, Role::kState);
+    visit("bend_moment", l.bend_moment, zero, Role::kState);
+    visit("intact", l.intact, static_cast<unsigned char>(1), Role::kState);
   }
+  void resize(std::size_t n) { resize_arrays(*this, n); }
 };
 
 // Compressed rows: for particle p, entries[offset[p] .. offset[p+1]) name the

@@ -4,6 +4,7 @@
 
 #include "core/constants.hpp"
 #include "core/vec.hpp"
+#include "sim/state_arrays.hpp"
 
 namespace soilbin {
 
@@ -29,21 +30,25 @@ struct Particles {
 
   std::size_t size() const { return position.size(); }
 
-  void resize(std::size_t n) {
-    position.resize(n, Vec3::Zero());
-    velocity.resize(n, Vec3::Zero());
-    spin.resize(n, Vec3::Zero());
-    start.resize(n, Vec3::Zero());
-    force.resize(n, Vec3::Zero());
-    torque.resize(n, Vec3::Zero());
-    radius.resize(n, 0.0);
-    inv_mass.resize(n, 0.0);
-    inv_inertia.resize(n, 0.0);
-    kn.resize(n, 0.0);
-    ks.resize(n, 0.0);
-    friction.resize(n, 0.0);
-    id.resize(n, 0);
+  // Every per-particle array, once (sim/state_arrays.hpp); the order is the checkpoint's.
+  template <class Self, class Visit>
+  static void each_array(Self& p, Visit&& visit) {
+    const Vec3 zero = Vec3::Zero();
+    visit("position", p.position, zero, Role::kState);
+    visit("velocity", p.velocity, zero, Role::kState);
+    visit("spin", p.spin, zero, Role::kState);
+    visit("start", p.start, zero, Role::kState);
+    visit("force", p.force, zero, Role::kState);
+    visit("torque", p.torque, zero, Role::kState);
+    visit("radius", p.radius, 0.0, Role::kState);
+    visit("inv_mass", p.inv_mass, 0.0, Role::kState);
+    visit("inv_inertia", p.inv_inertia, 0.0, Role::kState);
+    visit("kn", p.kn, 0.0, Role::kState);
+    visit("ks", p.ks, 0.0, Role::kState);
+    visit("friction", p.friction, 0.0, Role::kState);
+    visit("id", p.id, Index{0}, Role::kState);
   }
+  void resize(std::size_t n) { resize_arrays(*this, n); }
 
   // Appends a solid sphere of the given material; returns its index.
   Index add(const Vec3& x, double r, double density, double kn_, double ks_, double mu) {

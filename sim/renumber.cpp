@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 
 #include "sim/world.hpp"
 
@@ -30,27 +32,26 @@ void renumber_tool_contacts(ToolState& tool, const std::vector<Index>& new_of, I
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     return tool.particle[a] != tool.particle[b] ? tool.particle[a] < tool.particle[b] : tool.key[a] < tool.key[b];
   });
-  ToolState out;
-  for (std::size_t k : order) {
-    out.particle.push_back(tool.particle[k]);
-    out.key.push_back(tool.key[k]);
-    out.shear.push_back(tool.shear[k]);
-  }
-  // The per-step parts are recomputed by the next tool stage; keep their lengths consistent.
-  out.point.assign(out.particle.size(), Vec3::Zero());
-  out.normal_force.assign(out.particle.size(), 0.0);
-  out.result.assign(out.particle.size(), PairResult{});
-  out.force = tool.force;
-  out.torque = tool.torque;
-  tool = std::move(out);
+  take_rows(tool, order, "tool contact");  // the per-step parts are recomputed by the next tool stage
+  tool.incidence = Incidence{};
 }
 
-template <class T>
-void permute(std::vector<T>& v, const std::vector<Index>& order) {
-  if (v.size() != order.size()) return;
-  std::vector<T> out(v.size());
-  for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[order[k]];
-  v.swap(out);
+// The particles' own arrays and the lists' references to them (empty before the first build),
+// in the new order: order[new] = old.
+void take_particles(Data& d, const std::vector<Index>& order) {
+  const std::size_t n = d.particles.size();
+  take_rows(d.particles, order, "particle");
+  auto take_reference = [&](auto& v, const char* name) {
+    if (v.empty()) return;
+    if (v.size() != n)
+      throw std::logic_error(std::string("list reference ") + name + " has " + std::to_string(v.size()) +
+                             " entries, the particles " + std::to_string(n));
+    std::remove_reference_t<decltype(v)> out(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[order[k]];
+    v.swap(out);
+  };
+  take_reference(d.position_at_build, "position_at_build");
+  take_reference(d.radius_at_build, "radius_at_build");
 }
 
 }  // namespace
@@ -78,21 +79,7 @@ void reorder_spatially(Data& d) {
   std::vector<Index> new_of(n);  // new_of[old] = new
   for (std::size_t k = 0; k < n; ++k) new_of[order[k]] = static_cast<Index>(k);
 
-  permute(p.position, order);
-  permute(p.velocity, order);
-  permute(p.spin, order);
-  permute(p.start, order);
-  permute(p.force, order);
-  permute(p.torque, order);
-  permute(p.radius, order);
-  permute(p.inv_mass, order);
-  permute(p.inv_inertia, order);
-  permute(p.kn, order);
-  permute(p.ks, order);
-  permute(p.friction, order);
-  permute(p.id, order);
-  permute(d.position_at_build, order);
-  permute(d.radius_at_build, order);
+  take_particles(d, order);
 
   // Pairs keep i < j: a swapped pair's shear (force on i) changes sign.
   PairList& pl = d.pairs;
@@ -110,14 +97,8 @@ void reorder_spatially(Data& d) {
   std::sort(pair_order.begin(), pair_order.end(), [&](std::size_t a, std::size_t b) {
     return pl.i[a] != pl.i[b] ? pl.i[a] < pl.i[b] : pl.j[a] < pl.j[b];
   });
-  PairList sorted;
-  sorted.resize(pl.size());
-  for (std::size_t k = 0; k < pl.size(); ++k) {
-    sorted.i[k] = pl.i[pair_order[k]];
-    sorted.j[k] = pl.j[pair_order[k]];
-    sorted.shear[k] = pl.shear[pair_order[k]];
-  }
-  pl = std::move(sorted);
+  take_rows(pl, pair_order, "pair");
+  pl.forget_laws();
 
   WallContactList& wc = d.wall_contacts;
   for (auto& q : wc.particle) q = new_of[q];
@@ -126,14 +107,7 @@ void reorder_spatially(Data& d) {
   std::sort(wall_order.begin(), wall_order.end(), [&](std::size_t a, std::size_t b) {
     return wc.particle[a] != wc.particle[b] ? wc.particle[a] < wc.particle[b] : wc.wall[a] < wc.wall[b];
   });
-  WallContactList wsorted;
-  wsorted.resize(wc.size());
-  for (std::size_t k = 0; k < wc.size(); ++k) {
-    wsorted.particle[k] = wc.particle[wall_order[k]];
-    wsorted.wall[k] = wc.wall[wall_order[k]];
-    wsorted.shear[k] = wc.shear[wall_order[k]];
-  }
-  wc = std::move(wsorted);
+  take_rows(wc, wall_order, "wall contact");
 
   for (ToolState& tool : d.tools) renumber_tool_contacts(tool, new_of, ~Index{0});
 
@@ -168,35 +142,27 @@ void remove_particles(Data& d, const std::vector<unsigned char>& doomed) {
       new_of[k] = static_cast<Index>(order.size());
       order.push_back(static_cast<Index>(k));
     }
-  auto keep = [&](auto& v) {
-    if (v.size() != n) return;
-    std::remove_reference_t<decltype(v)> out(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[order[k]];
-    v.swap(out);
-  };
-  keep(p.position); keep(p.velocity); keep(p.spin); keep(p.start); keep(p.force); keep(p.torque);
-  keep(p.radius); keep(p.inv_mass); keep(p.inv_inertia); keep(p.kn); keep(p.ks); keep(p.friction);
-  keep(p.id); keep(d.position_at_build); keep(d.radius_at_build);
+  take_particles(d, order);
 
-  // Renumbering keeps relative order, so the pair list stays sorted by (i, j).
-  PairList pairs;
+  // Renumbering keeps relative order, so the pair list stays sorted by (i, j); the pairs'
+  // bonds are re-attached at the next list rebuild.
+  std::vector<std::size_t> kept;
   for (std::size_t k = 0; k < d.pairs.size(); ++k) {
-    const Index a = new_of[d.pairs.i[k]], b = new_of[d.pairs.j[k]];
-    if (a == kGone || b == kGone) continue;
-    pairs.i.push_back(a); pairs.j.push_back(b); pairs.shear.push_back(d.pairs.shear[k]);
-    pairs.bond.push_back(-1);  // re-attached at the next list rebuild
+    Index& a = d.pairs.i[k];
+    Index& b = d.pairs.j[k];
+    a = new_of[a];
+    b = new_of[b];
+    if (a != kGone && b != kGone) kept.push_back(k);
   }
-  pairs.resize(pairs.i.size());
-  d.pairs = std::move(pairs);
-  WallContactList walls;
+  take_rows(d.pairs, kept, "pair");
+  d.pairs.forget_laws();
+  kept.clear();
   for (std::size_t k = 0; k < d.wall_contacts.size(); ++k) {
-    const Index a = new_of[d.wall_contacts.particle[k]];
-    if (a == kGone) continue;
-    walls.particle.push_back(a); walls.wall.push_back(d.wall_contacts.wall[k]);
-    walls.shear.push_back(d.wall_contacts.shear[k]);
+    Index& a = d.wall_contacts.particle[k];
+    a = new_of[a];
+    if (a != kGone) kept.push_back(k);
   }
-  walls.resize(walls.particle.size());
-  d.wall_contacts = std::move(walls);
+  take_rows(d.wall_contacts, kept, "wall contact");
   for (ToolState& tool : d.tools) renumber_tool_contacts(tool, new_of, kGone);
   for (std::size_t k = 0; k < d.bonds.size(); ++k) {
     const Index a = new_of[d.bonds.i[k]], b = new_of[d.bonds.j[k]];

@@ -43,6 +43,17 @@ struct ToolState {
   Vec3 force = Vec3::Zero();          // the soil's force on the tool, N
   Vec3 torque = Vec3::Zero();         // about the mount point, N m
   std::size_t size() const { return particle.size(); }
+  // The per-contact arrays, once (sim/state_arrays.hpp); the order is the checkpoint's.
+  template <class Self, class Visit>
+  static void each_array(Self& t, Visit&& visit) {
+    const Vec3 zero = Vec3::Zero();
+    visit("particle", t.particle, Index{0}, Role::kState);
+    visit("key", t.key, std::uint32_t{0}, Role::kState);
+    visit("shear", t.shear, zero, Role::kState);
+    visit("normal_force", t.normal_force, 0.0, Role::kPerStep);
+    visit("point", t.point, zero, Role::kPerStep);
+    visit("result", t.result, PairResult{}, Role::kPerStep);
+  }
 };
 
 }  // namespace soilbin

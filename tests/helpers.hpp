@@ -2,6 +2,9 @@
 // Small scenes built directly in code for the analytic tests.
 #include <cmath>
 #include <cstring>
+#include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "core/constants.hpp"
@@ -38,6 +41,36 @@ template <class T>
 bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && std::memcmp(static_cast<const void*>(a.data()), static_cast<const void*>(b.data()),
                                              a.size() * sizeof(T)) == 0;
+}
+
+// Every array of two states (the lists of sim/state_arrays.hpp, per-step ones included, and the
+// list references) that differs in any byte, as "list.array": empty when the states are the same.
+inline std::vector<std::string> differing_arrays(const Data& a, const Data& b) {
+  using Named = std::vector<std::pair<std::string, std::string>>;
+  auto bytes_of = [](const auto& v) {
+    return std::string(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(v[0]));
+  };
+  auto collect = [&](const auto& list, const std::string& what, Named& out) {
+    std::remove_cv_t<std::remove_reference_t<decltype(list)>>::each_array(
+        list, [&](const char* name, const auto& v, const auto&, Role) { out.emplace_back(what + "." + name, bytes_of(v)); });
+  };
+  auto all = [&](const Data& d) {
+    Named out;
+    collect(d.particles, "particle", out);
+    collect(d.pairs, "pair", out);
+    collect(d.wall_contacts, "wall_contact", out);
+    collect(d.bonds, "bond", out);
+    for (std::size_t t = 0; t < d.tools.size(); ++t) collect(d.tools[t], "tool" + std::to_string(t), out);
+    out.emplace_back("position_at_build", bytes_of(d.position_at_build));
+    out.emplace_back("radius_at_build", bytes_of(d.radius_at_build));
+    return out;
+  };
+  const Named x = all(a), y = all(b);
+  std::vector<std::string> differ;
+  if (x.size() != y.size()) differ.push_back("the number of tools");
+  for (std::size_t k = 0; k < x.size() && k < y.size(); ++k)
+    if (x[k].second != y[k].second) differ.push_back(x[k].first);
+  return differ;
 }
 
 inline double sphere_mass(double r, double density) { return density * 4.0 / 3.0 * kPi * r * r * r; }

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "core/hash.hpp"
 #include "core/parallel.hpp"
 #include "sim/checkpoint.hpp"
 #include "tests/small_bed.hpp"
@@ -45,11 +46,7 @@ TEST(Checkpoint, ResumedRunIsBitwiseIdentical) {
   run_steps(b.model, resumed, 600);
 
   EXPECT_EQ(resumed.step, a.data.step);
-  EXPECT_TRUE(same_bytes(resumed.particles.position, a.data.particles.position));
-  EXPECT_TRUE(same_bytes(resumed.particles.velocity, a.data.particles.velocity));
-  EXPECT_TRUE(same_bytes(resumed.particles.spin, a.data.particles.spin));
-  EXPECT_TRUE(same_bytes(resumed.pairs.shear, a.data.pairs.shear));
-  EXPECT_TRUE(same_bytes(resumed.bonds.shear_force, a.data.bonds.shear_force));
+  EXPECT_EQ(differing_arrays(resumed, a.data), std::vector<std::string>{}) << "every array of the state, by its list";
   parallel_threshold() = threshold;
   std::remove(path.c_str());
 }
@@ -86,4 +83,35 @@ TEST(Checkpoint, CorruptTruncatedOrForeignFilesAreRefused) {
   version[8] = 99;
   expect_refusal(version, "version", 7);
   std::remove(path.c_str());
+}
+
+// The arrays a checkpoint holds are listed once (sim/state_arrays.hpp). Adding, removing or
+// retyping one changes the file's format: bump kCheckpointVersion (old checkpoints and cached
+// beds are then refused and rebuilt, not misread) and record the new layout's hash here.
+TEST(Checkpoint, TheSavedLayoutIsTheVersions) {
+  const std::string layout = state_layout();
+  EXPECT_EQ(kCheckpointVersion, 4u);
+  EXPECT_EQ(hex64(fnv1a(layout)), "b0c6c953b104552d") << layout;
+}
+
+TEST(Checkpoint, ListsOfDisagreeingLengthsAreRefusedByName) {
+  Fixture f = shaken_bed();
+  Data broken = f.data;
+  broken.particles.kn.pop_back();  // one array a particle short
+  const std::string path = temp_path("lengths.sbck");
+  save_checkpoint(path, broken, 7);
+  try {
+    load_checkpoint(path, 7);
+    ADD_FAILURE() << "accepted particle arrays of different lengths";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("particle sections disagree in length"), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
+  // Renumbering names the array rather than skipping it.
+  try {
+    reorder_spatially(broken);
+    ADD_FAILURE() << "renumbered particle arrays of different lengths";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("particle array kn"), std::string::npos) << e.what();
+  }
 }

@@ -40,12 +40,6 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalBytes) {
   omp_set_num_threads(before);
   parallel_threshold() = threshold;
   EXPECT_GT(one.bonds.size(), 0u);
-  EXPECT_TRUE(same_bytes(one.particles.position, two.particles.position));
-  EXPECT_TRUE(same_bytes(one.particles.velocity, two.particles.velocity));
-  EXPECT_TRUE(same_bytes(one.particles.spin, two.particles.spin));
-  EXPECT_TRUE(same_bytes(one.particles.id, two.particles.id));
-  EXPECT_TRUE(same_bytes(one.pairs.shear, two.pairs.shear));
-  EXPECT_TRUE(same_bytes(one.bonds.normal_force, two.bonds.normal_force));
-  EXPECT_TRUE(same_bytes(one.bonds.bend_moment, two.bonds.bend_moment));
+  EXPECT_EQ(differing_arrays(one, two), std::vector<std::string>{}) << "every array of the state, by its list";
   EXPECT_EQ(one.bonds.broken_total, two.bonds.broken_total);
 }
