@@ -15,7 +15,7 @@ std::size_t install_bonds(const Model& model, Data& d, double gap_tolerance) {
     // rebuild attach the new bonds to the ordinary list.
     PairList wide;
     sort_bonds(d);
-    build_pair_list(p, gap_tolerance, d.bonds, d.pairs, wide);
+    build_pair_list(p, gap_tolerance, d.bonds, d.pairs, wide, d.scratch.pair_list);
     d.pairs = std::move(wide);
     d.pair_incidence.build(p.size(), d.pairs.i, d.pairs.j);
     compute_pair_laws(model, d);

@@ -14,31 +14,11 @@ namespace soilbin {
 
 namespace {
 
-struct Grid {
-  Vec3 origin;
-  double cell = 1.0, inv_cell = 1.0;
-  long nx = 1, ny = 1, nz = 1;
-  std::vector<Index> start;    // cell c holds sorted[start[c] .. start[c+1])
-  std::vector<Index> sorted;   // particle indices grouped by cell, increasing within a cell
-  std::vector<Index> cell_of;  // each particle's cell
-  std::vector<Index> count;    // per thread and cell, then where that thread's share starts
-
-  // The grid has a layer of empty cells all round, so that the 27 cells about any particle's
-  // exist: no bounds checks in the search.
-  long clampi(double v, long n) const { return std::min(n - 2, std::max(1L, 1 + static_cast<long>(v))); }
-  long cell_at(const Vec3& x) const {
-    const long cx = clampi((x.x() - origin.x()) * inv_cell, nx);
-    const long cy = clampi((x.y() - origin.y()) * inv_cell, ny);
-    const long cz = clampi((x.z() - origin.z()) * inv_cell, nz);
-    return (cz * ny + cy) * nx + cx;
-  }
-};
-
 // Bins the particles by a parallel counting sort: each thread counts and then places its
 // own contiguous range, so a cell lists its particles in increasing order whatever the
 // thread count. The grid's storage is reused from one build to the next.
 void build_grid(const Particles& p, const Vec3* position, const double* radius, double skin, int threads,
-                Grid& g) {
+                CellGrid& g) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
   double lox = 1e300, loy = 1e300, loz = 1e300, hix = -1e300, hiy = -1e300, hiz = -1e300, rmax = 0.0;
   std::ptrdiff_t first_bad = n;
@@ -104,13 +84,9 @@ void build_grid(const Particles& p, const Vec3* position, const double* radius, 
   }
 }
 
-}  // namespace
-
-namespace {
-
 // The rows a partial build must search: those of particles in the 27 cells about a moved
 // particle's (any pair with a moved particle is among them). `near` is per cell.
-void mark_rows_near_moved(const Grid& g, const std::vector<unsigned char>& moved, std::vector<unsigned char>& near) {
+void mark_rows_near_moved(const CellGrid& g, const std::vector<unsigned char>& moved, std::vector<unsigned char>& near) {
   const std::size_t cells = g.start.size() - 1;
   near.assign(cells, 0);
   for (std::size_t k = 0; k < moved.size(); ++k) {
@@ -127,19 +103,114 @@ void mark_rows_near_moved(const Grid& g, const std::vector<unsigned char>& moved
   }
 }
 
+// What a row's search reads: the grid, the positions and radii it searches by, the skin, and
+// the 27 cells about a particle's as 9 runs of 3 cells adjacent in x (and so adjacent in
+// `sorted`): `run` is the offset of each run's first cell from the home cell.
+struct RowSearch {
+  const CellGrid& g;
+  const Vec3* position;
+  const double* radius;
+  double skin;
+  long run[9];
+  RowSearch(const CellGrid& grid, const Vec3* x, const double* r, double s) : g(grid), position(x), radius(r), skin(s) {
+    for (int k = 0; k < 9; ++k) run[k] = ((k / 3 - 1) * g.ny + (k % 3 - 1)) * g.nx - 1;
+  }
+};
+
+// Row a's candidates (j > a within reach), sorted and united with a's intact bonds (bonds
+// from b on, b advanced past them), appended to `part`; returns the row's length.
+inline Index search_row(const RowSearch& s, const BondList& bonds, std::size_t a, std::size_t& b, SearchedRows& part) {
+  std::vector<Index>& found = part.found;
+  const long home = s.g.cell_of[a];
+  const Index* start = s.g.start.data();
+  const Index* sorted = s.g.sorted.data();
+  Index* hit = found.data();
+  std::size_t hits = 0;
+  const Vec3 xa = s.position[a];
+  const double ra = s.radius[a] + s.skin;
+  // Raw writes into `found` (grown when full, which a dense packing never needs) keep the
+  // loop free of calls, so the compiler holds the arrays in registers.
+  for (long offset_c : s.run) {
+    const long c = home + offset_c;
+    for (Index q0 = start[c], e = start[c + 3]; q0 < e; ++q0) {
+      const Index q = sorted[q0];
+      if (q <= a) continue;
+      const double reach = ra + s.radius[q];
+      if ((s.position[q] - xa).squaredNorm() < reach * reach) {
+        if (hits == found.size()) {
+          found.resize(2 * found.size());
+          hit = found.data();
+        }
+        hit[hits++] = q;
+      }
+    }
+  }
+  std::sort(hit, hit + hits);
+  // Union with a's bonds: a bond stretched beyond the list's reach keeps its pair.
+  const Index ia = static_cast<Index>(a);
+  while (b < bonds.size() && bonds.i[b] < ia) ++b;
+  const std::size_t before = part.j.size();
+  std::size_t f = 0;
+  for (;;) {
+    while (b < bonds.size() && bonds.i[b] == ia && !bonds.intact[b]) ++b;
+    const bool has_bond = b < bonds.size() && bonds.i[b] == ia;
+    if (f == hits && !has_bond) break;
+    std::int32_t bond = -1;
+    Index j;
+    if (has_bond && (f == hits || bonds.j[b] <= hit[f])) {
+      j = bonds.j[b];
+      bond = static_cast<std::int32_t>(b);
+      if (f < hits && hit[f] == j) ++f;
+      ++b;
+    } else {
+      j = hit[f++];
+    }
+    part.j.push_back(j);
+    part.bond.push_back(bond);
+  }
+  return static_cast<Index>(part.j.size() - before);
+}
+
+// A kept row, copied whole from the old list's [os, os + len) into out's [at, at + len), with
+// its pairs' shear history and their bonds where still intact (a partial build comes after no
+// renumbering and no compaction of the bonds, so the old bond indices still hold).
+inline void write_kept_row(const PairList& old, const BondList& bonds, Index ia, std::size_t os, std::size_t len,
+                           std::size_t at, PairList& out) {
+  for (std::size_t k = 0; k < len; ++k) {
+    const std::int32_t bond = old.bond[os + k];
+    out.i[at + k] = ia;
+    out.j[at + k] = old.j[os + k];
+    out.bond[at + k] = bond >= 0 && bonds.intact[static_cast<std::size_t>(bond)] ? bond : -1;
+    out.shear[at + k] = old.shear[os + k];
+  }
+}
+
+// A searched row, from part's [taken, taken + len), with the shear history of the pairs the
+// old row [os, oe) had.
+inline void write_searched_row(const PairList& old, const SearchedRows& part, Index ia, std::size_t taken,
+                               std::size_t len, std::size_t os, std::size_t oe, std::size_t at, PairList& out) {
+  std::size_t o = os;  // the old row, walked alongside for the shear history
+  for (std::size_t k = 0; k < len; ++k) {
+    const Index j = part.j[taken + k];
+    out.i[at + k] = ia;
+    out.j[at + k] = j;
+    out.bond[at + k] = part.bond[taken + k];
+    while (o < oe && old.j[o] < j) ++o;
+    out.shear[at + k] = o < oe && old.j[o] == j ? old.shear[o] : Vec3::Zero();
+  }
+}
+
 }  // namespace
 
 std::size_t build_pair_list(const Particles& p, double skin, const BondList& bonds, const PairList& old,
-                            PairList& out, const PartialListBuild* partial) {
+                            PairList& out, PairListScratch& scratch, const PartialListBuild* partial) {
   const std::size_t n = p.size();
   if (n == 0) {
     out.resize(0);
     return 0;
   }
-  std::size_t copied = 0;  // rows kept from `old`
   const int threads = static_cast<std::ptrdiff_t>(n) > parallel_threshold() ? omp_get_max_threads() : 1;
-  static thread_local Grid kept_grid;  // the calling thread's, reused
-  Grid& g = kept_grid;
+  CellGrid& g = scratch.grid;
   // A full build searches about the particles where they are; a partial one, where they
   // were at their last refresh (see PartialListBuild).
   const Vec3* position = partial ? partial->reference_position.data() : p.position.data();
@@ -147,33 +218,18 @@ std::size_t build_pair_list(const Particles& p, double skin, const BondList& bon
   build_grid(p, position, radius, skin, threads, g);
   // A partial build searches only the rows near moved particles and keeps the others' old
   // candidates (still valid: neither side has moved half the skin since its last search).
-  static thread_local std::vector<unsigned char> kept_near;
-  std::vector<unsigned char>& near = kept_near;
-  if (partial) mark_rows_near_moved(g, partial->moved, near);
-  const unsigned char* search_cell = partial ? near.data() : nullptr;
-  // The old list's rows: a kept row is copied whole, with its pairs' shear history and bonds
-  // (a partial build comes after no renumbering and no compaction of the bonds, so the old
-  // bond indices still hold); a searched row takes the history of the pairs it had.
-  static thread_local std::vector<Index> kept_old_start, kept_length;
-  std::vector<Index>& old_start = kept_old_start;
-  std::vector<Index>& length = kept_length;  // of each new row
+  if (partial) mark_rows_near_moved(g, partial->moved, scratch.near);
+  const unsigned char* search_cell = partial ? scratch.near.data() : nullptr;
+  auto kept_row = [&](std::size_t a) { return search_cell && !search_cell[g.cell_of[a]]; };
+  std::vector<Index>& old_start = scratch.old_start;
+  std::vector<Index>& length = scratch.length;
   row_starts(old.i, n, old_start);
   length.resize(n);
-
-  // Per-thread searched rows, kept between builds so that a rebuild does not page in fresh memory.
-  struct Part {
-    std::vector<Index> j, found;
-    std::vector<std::int32_t> bond;
-  };
-  static thread_local std::vector<Part> kept;  // the calling thread's
-  std::vector<Part>& parts = kept;  // named so: inside the team, `kept` would be each worker's own
+  std::vector<SearchedRows>& parts = scratch.threads;
   if (parts.size() < static_cast<std::size_t>(threads)) parts.resize(static_cast<std::size_t>(threads));
   std::vector<std::size_t> offset(static_cast<std::size_t>(threads) + 1, 0);
-  // The 27 cells about a particle's are 9 runs of 3 cells adjacent in x, and so adjacent in
-  // `sorted`: 9 ranges to scan. `row` is the offset of each run's first cell from the home cell.
-  long row[9];
-  for (int k = 0; k < 9; ++k) row[k] = ((k / 3 - 1) * g.ny + (k % 3 - 1)) * g.nx - 1;
-  auto kept_row = [&](std::size_t a) { return search_cell && !search_cell[g.cell_of[a]]; };
+  const RowSearch search(g, position, radius, skin);
+  std::size_t copied = 0;  // rows kept from `old`
 
 #pragma omp parallel num_threads(threads) reduction(+ : copied)
   {
@@ -181,70 +237,22 @@ std::size_t build_pair_list(const Particles& p, double skin, const BondList& bon
     const int nt = omp_get_num_threads();
     // Contiguous ranges of i per thread, concatenated in thread order: sorted by (i, j).
     const std::size_t lo = n * t / nt, hi = n * (t + 1) / nt;
-    Part& part = parts[static_cast<std::size_t>(t)];
-    part.j.clear(); part.bond.clear();
-    std::vector<Index>& found = part.found;
+    SearchedRows& part = parts[static_cast<std::size_t>(t)];
+    part.j.clear();
+    part.bond.clear();
+    if (part.found.size() < 64) part.found.resize(64);
     // Where this range starts in the bonds (sorted by (i, j)).
     std::size_t b = static_cast<std::size_t>(
         std::lower_bound(bonds.i.begin(), bonds.i.end(), static_cast<Index>(lo)) - bonds.i.begin());
-    const Index* start = g.start.data();
-    const Index* sorted = g.sorted.data();
-    if (found.size() < 64) found.resize(64);
-    std::size_t pairs_here = 0;
     // First pass: search the rows to be searched, and count every row.
+    std::size_t pairs_here = 0;
     for (std::size_t a = lo; a < hi; ++a) {
       if (kept_row(a)) {
         ++copied;
         length[a] = old_start[a + 1] - old_start[a];
-        pairs_here += length[a];
-        continue;
+      } else {
+        length[a] = search_row(search, bonds, a, b, part);
       }
-      const long home = g.cell_of[a];
-      Index* hit = found.data();
-      std::size_t hits = 0;
-      const Vec3 xa = position[a];
-      const double ra = radius[a] + skin;
-      // Raw writes into `found` (grown when full, which a dense packing never needs) keep
-      // the loop free of calls, so the compiler holds the arrays in registers.
-      for (long offset_c : row) {
-        const long c = home + offset_c;
-        for (Index s = start[c], e = start[c + 3]; s < e; ++s) {
-          const Index q = sorted[s];
-          if (q <= a) continue;
-          const double reach = ra + radius[q];
-          if ((position[q] - xa).squaredNorm() < reach * reach) {
-            if (hits == found.size()) {
-              found.resize(2 * found.size());
-              hit = found.data();
-            }
-            hit[hits++] = q;
-          }
-        }
-      }
-      std::sort(hit, hit + hits);
-      // Union with a's bonds: a bond stretched beyond the list's reach keeps its pair.
-      const Index ia = static_cast<Index>(a);
-      while (b < bonds.size() && bonds.i[b] < ia) ++b;
-      const std::size_t before = part.j.size();
-      std::size_t f = 0;
-      for (;;) {
-        while (b < bonds.size() && bonds.i[b] == ia && !bonds.intact[b]) ++b;
-        const bool has_bond = b < bonds.size() && bonds.i[b] == ia;
-        if (f == hits && !has_bond) break;
-        std::int32_t bond = -1;
-        Index j;
-        if (has_bond && (f == hits || bonds.j[b] <= hit[f])) {
-          j = bonds.j[b];
-          bond = static_cast<std::int32_t>(b);
-          if (f < hits && hit[f] == j) ++f;
-          ++b;
-        } else {
-          j = hit[f++];
-        }
-        part.j.push_back(j);
-        part.bond.push_back(bond);
-      }
-      length[a] = static_cast<Index>(part.j.size() - before);
       pairs_here += length[a];
     }
     offset[static_cast<std::size_t>(t) + 1] = pairs_here;
@@ -258,26 +266,11 @@ std::size_t build_pair_list(const Particles& p, double skin, const BondList& bon
     // are written by the pair kernel.)
     std::size_t at = offset[static_cast<std::size_t>(t)], taken = 0;
     for (std::size_t a = lo; a < hi; ++a) {
-      const std::size_t len = length[a], os = old_start[a], oe = old_start[a + 1];
-      const Index ia = static_cast<Index>(a);
+      const std::size_t len = length[a];
       if (kept_row(a)) {
-        for (std::size_t k = 0; k < len; ++k) {
-          const std::int32_t bond = old.bond[os + k];
-          out.i[at + k] = ia;
-          out.j[at + k] = old.j[os + k];
-          out.bond[at + k] = bond >= 0 && bonds.intact[static_cast<std::size_t>(bond)] ? bond : -1;
-          out.shear[at + k] = old.shear[os + k];
-        }
+        write_kept_row(old, bonds, static_cast<Index>(a), old_start[a], len, at, out);
       } else {
-        std::size_t o = os;  // the old row, walked alongside for the shear history
-        for (std::size_t k = 0; k < len; ++k) {
-          const Index j = part.j[taken + k];
-          out.i[at + k] = ia;
-          out.j[at + k] = j;
-          out.bond[at + k] = part.bond[taken + k];
-          while (o < oe && old.j[o] < j) ++o;
-          out.shear[at + k] = o < oe && old.j[o] == j ? old.shear[o] : Vec3::Zero();
-        }
+        write_searched_row(old, part, static_cast<Index>(a), taken, len, old_start[a], old_start[a + 1], at, out);
         taken += len;
       }
       at += len;
@@ -287,7 +280,8 @@ std::size_t build_pair_list(const Particles& p, double skin, const BondList& bon
 }
 
 void build_pair_candidates(const Particles& p, double skin, PairList& out) {
-  build_pair_list(p, skin, BondList{}, PairList{}, out);
+  PairListScratch scratch;
+  build_pair_list(p, skin, BondList{}, PairList{}, out, scratch);
 }
 
 }  // namespace soilbin

@@ -45,6 +45,19 @@ void take_rows(List& list, const std::vector<Order>& order, const char* what) {
   });
 }
 
+// Appends the rows of `from` (a list of the same kind) to those of `list`, every array.
+template <class List>
+void append_rows(List& list, const List& from) {
+  const void* arrays[32];
+  int count = 0;
+  List::each_array(from, [&](const char*, const auto& v, const auto&, Role) { arrays[count++] = &v; });
+  count = 0;
+  List::each_array(list, [&](const char*, auto& v, const auto&, Role) {
+    const auto& w = *static_cast<const std::remove_reference_t<decltype(v)>*>(arrays[count++]);
+    v.insert(v.end(), w.begin(), w.end());
+  });
+}
+
 // The saved arrays (state and links) of `list`, in list order.
 template <class List>
 void save_arrays(BinaryWriter& w, const List& list) {

@@ -27,20 +27,13 @@ Vec3 previous_shear(const ToolState& old, Index particle, std::uint32_t key) {
   return Vec3::Zero();
 }
 
-struct Found {
-  std::vector<Index> particle;
-  std::vector<std::uint32_t> key;
-  std::vector<Vec3> shear, point;
-  std::vector<double> normal_force;
-  std::vector<PairResult> result;
-};
-
 }  // namespace
 
 void compute_tool_forces(const Model& model, Data& d) {
   const Particles& p = d.particles;
   d.tools.resize(model.tools.size());
   if (model.tools.empty()) return;
+  d.scratch.tools.spare.resize(model.tools.size());
   // The largest radius inflates the tools' boxes: once per step, not once per tool.
   const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(p.size());
   double rmax = 0.0;
@@ -54,14 +47,17 @@ void compute_tool_forces(const Model& model, Data& d) {
     const Vec3 lo = geo.lo + origin - Vec3::Constant(rmax), hi = geo.hi + origin + Vec3::Constant(rmax);
 
     const int threads = omp_get_max_threads();
-    std::vector<Found> found(static_cast<std::size_t>(threads));
+    // Each thread's contacts and search buffers, kept from step to step (sim/scratch.hpp).
+    std::vector<ToolContactsFound>& found = d.scratch.tools.threads;
+    if (found.size() < static_cast<std::size_t>(threads)) found.resize(static_cast<std::size_t>(threads));
+    for (int u = 0; u < threads; ++u) resize_arrays(found[static_cast<std::size_t>(u)].contacts, 0);
     const std::size_t n = p.size();
 #pragma omp parallel num_threads(threads) if (static_cast<std::ptrdiff_t>(n) > parallel_threshold())
     {
       const int id = omp_get_thread_num(), nt = omp_get_num_threads();
-      Found& mine = found[static_cast<std::size_t>(id)];
-      std::vector<MeshContact> contacts;
-      std::vector<Index> scratch;
+      ToolState& mine = found[static_cast<std::size_t>(id)].contacts;
+      std::vector<MeshContact>& contacts = found[static_cast<std::size_t>(id)].mesh;
+      std::vector<Index>& scratch = found[static_cast<std::size_t>(id)].candidates;
       // Contiguous particle ranges per thread, joined in thread order: sorted by particle.
       for (std::size_t k = n * id / nt; k < n * (id + 1) / nt; ++k) {
         const Vec3& x = p.position[k];
@@ -93,15 +89,13 @@ void compute_tool_forces(const Model& model, Data& d) {
         }
       }
     }
-    ToolState fresh;
-    for (const Found& f : found) {
-      fresh.particle.insert(fresh.particle.end(), f.particle.begin(), f.particle.end());
-      fresh.key.insert(fresh.key.end(), f.key.begin(), f.key.end());
-      fresh.shear.insert(fresh.shear.end(), f.shear.begin(), f.shear.end());
-      fresh.point.insert(fresh.point.end(), f.point.begin(), f.point.end());
-      fresh.normal_force.insert(fresh.normal_force.end(), f.normal_force.begin(), f.normal_force.end());
-      fresh.result.insert(fresh.result.end(), f.result.begin(), f.result.end());
-    }
+    // The threads' contacts joined in thread order (sorted by particle), into last step's
+    // storage for this tool.
+    ToolState& fresh = d.scratch.tools.spare[t];
+    resize_arrays(fresh, 0);
+    fresh.force = Vec3::Zero();
+    fresh.torque = Vec3::Zero();
+    for (int u = 0; u < threads; ++u) append_rows(fresh, found[static_cast<std::size_t>(u)].contacts);
     fresh.incidence.build_one_sided(n, fresh.particle);
     // The soil's force and moment on the tool: the reaction of each contact, in list order.
     const Vec3 mount = origin + tool.mount;
@@ -110,7 +104,7 @@ void compute_tool_forces(const Model& model, Data& d) {
       fresh.force -= f;
       fresh.torque += (fresh.point[k] - mount).cross(-f);
     }
-    d.tools[t] = std::move(fresh);
+    std::swap(d.tools[t], fresh);
   }
 }
 

@@ -115,7 +115,7 @@ void update_neighbors(const Model& model, Data& d, StageTimes* times) {
   sort_bonds(d);
   const PartialListBuild references{d.moved, d.position_at_build, d.radius_at_build};
   const std::size_t searched = build_pair_list(d.particles, model.neighbor_skin, d.bonds, d.pairs, d.spare_pairs,
-                                               partial ? &references : nullptr);
+                                               d.scratch.pair_list, partial ? &references : nullptr);
   if (times) {
     times->rows_searched += searched;
     times->rows += n;

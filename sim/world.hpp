@@ -7,6 +7,7 @@
 #include "sim/contact_list.hpp"
 #include "sim/model.hpp"
 #include "sim/particles.hpp"
+#include "sim/scratch.hpp"
 
 namespace soilbin {
 
@@ -33,6 +34,7 @@ struct Data {
   std::uint64_t step = 0;
   std::vector<Vec3> wall_force;  // force of the particles on each wall, this step
   std::vector<ToolState> tools;  // one per model tool: contacts and the soil's force on it
+  Scratch scratch;               // the stages' working memory (sim/scratch.hpp)
 };
 
 // Wall-clock seconds spent in each stage, accumulated (for profiles and benchmarks).
@@ -69,7 +71,7 @@ struct PartialListBuild {
 // intact bonds (sorted by (i, j)) and given the shear history of the pairs `old` had.
 // Returns how many rows were searched (all of them in a full build).
 std::size_t build_pair_list(const Particles& p, double skin, const BondList& bonds, const PairList& old,
-                            PairList& out, const PartialListBuild* partial = nullptr);
+                            PairList& out, PairListScratch& scratch, const PartialListBuild* partial = nullptr);
 void build_pair_candidates(const Particles& p, double skin, PairList& out);  // no bonds, no history
 void build_wall_candidates(const Model& model, const Particles& p, WallContactList& out);  // walls.cpp
 void reorder_spatially(Data& data);                              // renumber.cpp
