@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "core/vec.hpp"
-#include "sim/springs.hpp"
+#include "sim/pair_law.hpp"
 
 namespace soilbin {
 
@@ -36,28 +36,15 @@ inline double shear_dashpot_inverse_mass(bool with_rotation, double inv_mass_sum
 // n points from i to the other body, overlap > 0, v_rel is the other body's velocity
 // relative to i at the contact point. Updates the shear history `shear` (force on i)
 // and returns the total force on i. `normal_spring` receives kn * overlap.
+// (The law itself is contact_force in sim/pair_law.inc, shared with the pair kernels.)
 inline Vec3 linear_contact_force(const LinearContact& c, const Vec3& n, double overlap,
                                  const Vec3& v_rel, double dt, Vec3& shear, double& normal_spring) {
-  const double vn = v_rel.dot(n);
-  const Vec3 vt = v_rel - vn * n;
-  Vec3 fs = rotate_into_plane(shear, n) + (c.ks * dt) * vt;
-  const double fn = c.kn * overlap;
-  const double fs_max = c.friction * fn;
-  const double fs2 = fs.squaredNorm();
-  Vec3 shear_dashpot = Vec3::Zero();
-  if (fs2 > fs_max * fs_max) {
-    // Sliding: the spring sits on the Coulomb limit; the shear dashpot acts only in PFC's
-    // "full shear" mode.
-    fs *= fs_max / std::sqrt(fs2);
-    if (c.sliding_damping != 0.0) shear_dashpot = c.sliding_damping * vt;
-  } else {
-    shear_dashpot = c.shear_damping * vt;
-  }
-  shear = fs;
-  normal_spring = fn;
-  // Full normal dashpot: the total normal force may turn tensile at the end of an impact,
-  // which is what gives the analytic restitution exp(-pi b / sqrt(1 - b^2)).
-  return (c.normal_damping * vn - fn) * n + fs + shear_dashpot;
+  using namespace scalar_law;
+  const ContactConstants<double> constants{c.kn, c.ks, c.friction, c.normal_damping, c.shear_damping, c.sliding_damping};
+  const ContactForce<double> out = contact_force(constants, lanes(n), overlap, lanes(v_rel), dt, lanes(shear));
+  shear = vec(out.shear);
+  normal_spring = out.normal;
+  return vec(out.force);
 }
 
 }  // namespace soilbin

@@ -7,6 +7,7 @@
 
 #include "sim/bond_model.hpp"
 #include "sim/contact_model.hpp"
+#include "sim/pair_law.hpp"
 #include "sim/world.hpp"
 
 namespace soilbin {
@@ -48,52 +49,56 @@ inline void pair_apart(const PairKernel& c, std::ptrdiff_t k) {
     out = PairResult{};
 }
 
-// Pair k's force; returns 1 if its bond broke this step.
+// Pair k's force (the law of sim/pair_law.inc, one pair); returns 1 if its bond broke this step.
 inline std::size_t pair_force(const PairKernel& c, std::ptrdiff_t k) {
-  const Kinematics& a = c.kin[c.i[k]];
-  const Kinematics& b = c.kin[c.j[k]];
-  const Vec3 delta(b.x - a.x, b.y - a.y, b.z - a.z);
-  const double reach = a.r + b.r;
-  const double dist2 = delta.squaredNorm();
+  using namespace scalar_law;
+  const Kinematics& ka = c.kin[c.i[k]];
+  const Kinematics& kb = c.kin[c.j[k]];
+  const Body<double> a{{ka.x, ka.y, ka.z}, lanes(ka.velocity()), lanes(ka.spin()), ka.r};
+  const Body<double> b{{kb.x, kb.y, kb.z}, lanes(kb.velocity()), lanes(kb.spin()), kb.r};
+  V3<double> delta;
+  double reach, dist2;
+  pair_geometry(a, b, delta, reach, dist2);
   const std::int32_t bond = c.bond[k];
   const bool bonded = bond >= 0 && c.bonds->intact[bond];
   const bool touching = dist2 < reach * reach;
-  if (!touching) {
-    if (!bonded) {
-      pair_apart(c, k);
-      return 0;
-    }
-    c.shear[k].setZero();
-    c.normal_force[k] = 0.0;
+  if (!touching && !bonded) {
+    pair_apart(c, k);
+    return 0;
   }
-  const double dist = std::sqrt(dist2);
-  const Vec3 n = delta * (1.0 / dist);
-  const double overlap = reach - dist;  // negative across a bond's gap
-  // The contact point, and a bond's centre, sit mid-way through the overlap (or gap).
-  const double arm_i = a.r - 0.5 * overlap;
-  const double arm_j = b.r - 0.5 * overlap;
-  const PairLaw& law = c.law[c.law_index(a.law_class, b.law_class, k)];
-  const Vec3 v_rel = (b.velocity() - b.spin().cross(arm_j * n)) - (a.velocity() + a.spin().cross(arm_i * n));
-  Vec3 f = Vec3::Zero(), moment = Vec3::Zero();
-  if (touching) f = linear_contact_force(law.contact, n, overlap, v_rel, c.dt, c.shear[k], c.normal_force[k]);
-  std::size_t broke = 0;
-  if (bonded) {
-    Vec3 bond_force, bond_moment;
-    if (parallel_bond_step(law.beam, *c.bonds, static_cast<std::size_t>(bond), n, v_rel, (b.spin() - a.spin()) * c.dt,
-                           c.dt, bond_force, bond_moment)) {
-      f += bond_force;
-      moment = bond_moment;
-    } else {
-      c.bonds->intact[bond] = 0;
-      broke = 1;
-    }
+  const PairLaw& law = c.law[c.law_index(ka.law_class, kb.law_class, k)];
+  const LinearContact& cl = law.contact;
+  const BondBeam& bb = law.beam;
+  const BondList& bl = *c.bonds;
+  const std::size_t q = static_cast<std::size_t>(bond);
+  auto stored_bond = [&] {
+    return BondLoad<double>{bl.normal_force[q], lanes(bl.shear_force[q]), bl.twist_moment[q], lanes(bl.bend_moment[q])};
+  };
+  const PairOutput<double, bool> out = pair_law(
+      a, b, delta, reach, dist2, touching, bonded, bonded,
+      ContactConstants<double>{cl.kn, cl.ks, cl.friction, cl.normal_damping, cl.shear_damping, cl.sliding_damping},
+      BeamConstants<double>{bb.kn_area, bb.ks_area, bb.ks_polar, bb.kn_inertia, bb.inv_area, bb.r_over_i,
+                            bb.normal_strength, bb.shear_strength},
+      lanes(c.shear[k]), stored_bond,
+      [&](const V3<double>& shear, double normal) {
+        c.shear[k] = vec(shear);
+        c.normal_force[k] = normal;
+      },
+      c.dt);
+  PairResult& result = c.result[k];
+  result.force_on_i = vec(out.force_on_i).cast<float>();
+  result.torque_on_i = vec(out.torque_on_i).cast<float>();
+  result.torque_on_j = vec(out.torque_on_j).cast<float>();
+  if (!bonded) return 0;
+  if (!out.bond_holds) {
+    c.bonds->intact[q] = 0;  // its load stays as it was at breakage
+    return 1;
   }
-  const Vec3 n_cross_f = n.cross(f);
-  PairResult& out = c.result[k];
-  out.force_on_i = f.cast<float>();
-  out.torque_on_i = (arm_i * n_cross_f + moment).cast<float>();
-  out.torque_on_j = (arm_j * n_cross_f - moment).cast<float>();
-  return broke;
+  c.bonds->normal_force[q] = out.bond.normal;
+  c.bonds->shear_force[q] = vec(out.bond.shear);
+  c.bonds->twist_moment[q] = out.bond.twist;
+  c.bonds->bend_moment[q] = vec(out.bond.bend);
+  return 0;
 }
 
 // The pair list is computed in chunks of this many pairs: a fixed split (a multiple of the
