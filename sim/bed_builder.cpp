@@ -141,7 +141,16 @@ BedReport describe_bed(const BedSpec& spec, const Model& model, const Data& d) {
   return r;
 }
 
-BedReport build_bed(const BedSpec& spec, Model& model, Data& d, const BedProgress& progress) {
+namespace {
+
+// The bed's particles: how many (the spec's count, or its porosity's), their radii drawn from
+// rng, and the scale they start at so that they fill spec.start_fraction of the bed.
+struct DrawnParticles {
+  std::vector<double> radii;
+  double start_scale = 1.0;
+};
+
+DrawnParticles draw_particles(const BedSpec& spec, std::mt19937_64& rng) {
   const double L = spec.bin.length, W = spec.bin.width, H = spec.height;
   const double volume = L * W * H;
   const double mean_r = 0.5 * spec.diameter;
@@ -155,11 +164,10 @@ BedReport build_bed(const BedSpec& spec, Model& model, Data& d, const BedProgres
                                (1.0 + spec.diameter_spread * spec.diameter_spread);  // E[(1+s u)^3], u in [-1,1]
     n = static_cast<std::size_t>(std::llround((1.0 - spec.porosity) * volume / mean_volume));
   }
-
-  std::mt19937_64 rng(spec.seed);
-  std::vector<double> radii(n);
+  DrawnParticles drawn;
+  drawn.radii.resize(n);
   double solid = 0.0;
-  for (double& r : radii) {
+  for (double& r : drawn.radii) {
     r = mean_r * (1.0 + spec.diameter_spread * (2.0 * uniform01(rng) - 1.0));
     solid += sphere_volume(r);
   }
@@ -167,53 +175,67 @@ BedReport build_bed(const BedSpec& spec, Model& model, Data& d, const BedProgres
   if (fraction > 0.70)
     throw std::invalid_argument("bed: " + std::to_string(n) + " particles would fill " +
                                 std::to_string(fraction) + " of the bed's volume; random packings stop near 0.64");
-  const double start_scale = std::min(1.0, std::cbrt(spec.start_fraction / fraction));
+  drawn.start_scale = std::min(1.0, std::cbrt(spec.start_fraction / fraction));
+  return drawn;
+}
 
-  d = Data{};
-  Particles& p = d.particles;
-  for (std::size_t k = 0; k < n; ++k)
-    p.add(Vec3::Zero(), radii[k], spec.material.density, spec.material.kn, spec.material.ks, 0.0);
-  std::vector<double> small(radii);
-  for (double& r : small) r *= start_scale;
-  random_fill(spec, small, rng, p);
-  p.radius = small;
-
-  BedReport report;
-  // Phase 1: frictionless expansion under a lid at the bed height, no gravity.
+// Phase 1: the particles grown to their size, frictionless, under a lid at the bed height and
+// without gravity, then relaxed. Returns the time step it chose.
+double expand_under_lid(const BedSpec& spec, const Model& model, const DrawnParticles& drawn, Data& d,
+                        const BedProgress& progress, BedReport& report, bool& converged) {
   Model expand = model;
   expand.gravity = Vec3::Zero();
-  {
-    Wall lid = spec.bin.wall_material;
-    lid.name = "lid";
-    lid.normal = -Vec3::UnitZ();
-    lid.offset = -H;
-    expand.walls.push_back(lid);
-  }
+  Wall lid = spec.bin.wall_material;
+  lid.name = "lid";
+  lid.normal = -Vec3::UnitZ();
+  lid.offset = -spec.height;
+  expand.walls.push_back(lid);
   choose_time_step(expand, d, spec.dt_factor, 0.0);
-  report.dt = expand.dt;
+  Particles& p = d.particles;
+  const std::size_t n = p.size();
   for (std::uint64_t s = 1; s <= spec.expand_steps; ++s) {
-    const double scale = start_scale + (1.0 - start_scale) * static_cast<double>(s) / spec.expand_steps;
+    const double scale = drawn.start_scale + (1.0 - drawn.start_scale) * static_cast<double>(s) / spec.expand_steps;
     // (by id: the steps reorder the particles, and a radius must stay with its particle's mass)
-    for (std::size_t k = 0; k < n; ++k) p.radius[k] = radii[p.id[k]] * scale;
+    for (std::size_t k = 0; k < n; ++k) p.radius[k] = drawn.radii[p.id[k]] * scale;
     step(expand, d);
     ++report.steps;
     if (progress && (s % spec.check_every == 0 || s == spec.expand_steps))
       progress("expand", s, spec.expand_steps, solve_ratio(d), s == spec.expand_steps);
   }
-  bool converged = false;
   settle(expand, d, spec.expand_ratio, spec.max_settle_steps, spec.check_every, "relax", progress, report.steps,
          converged);
+  return expand.dt;
+}
+
+}  // namespace
+
+BedReport build_bed(const BedSpec& spec, Model& model, Data& d, const BedProgress& progress) {
+  std::mt19937_64 rng(spec.seed);
+  const DrawnParticles drawn = draw_particles(spec, rng);
+  const std::size_t n = drawn.radii.size();
+  d = Data{};
+  Particles& p = d.particles;
+  for (std::size_t k = 0; k < n; ++k)
+    p.add(Vec3::Zero(), drawn.radii[k], spec.material.density, spec.material.kn, spec.material.ks, 0.0);
+  std::vector<double> small(drawn.radii);
+  for (double& r : small) r *= drawn.start_scale;
+  random_fill(spec, small, rng, p);
+  p.radius = small;
+
+  BedReport report;
+  bool converged = false;
+  report.dt = expand_under_lid(spec, model, drawn, d, progress, report, converged);
 
   // Phase 2: lid off, real friction, gravity on.
   for (std::size_t k = 0; k < n; ++k) p.friction[k] = spec.material.friction;
-  model.dt = expand.dt;
+  model.dt = report.dt;
   d.lists_stale = true;
   report.final_ratio = settle(model, d, spec.settle_ratio, spec.max_settle_steps, spec.check_every, "settle",
                               progress, report.steps, converged);
 
   // Phase 3: trim whatever sits above the bed height, settle again if anything went.
   std::vector<unsigned char> doomed(p.size(), 0);
-  for (std::size_t k = 0; k < p.size(); ++k) doomed[k] = p.position[k].z() > H;
+  for (std::size_t k = 0; k < p.size(); ++k) doomed[k] = p.position[k].z() > spec.height;
   report.trimmed = static_cast<std::size_t>(std::count(doomed.begin(), doomed.end(), 1));
   if (report.trimmed > 0) {
     remove_particles(d, doomed);

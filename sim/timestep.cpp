@@ -12,51 +12,59 @@
 
 namespace soilbin {
 
-TimeStepLimits time_step_limits(const Model& model, Data& d) {
-  update_neighbors(model, d);
+namespace {
+
+// What each particle's modes carry: translational springs (the larger of kn and ks of each
+// contact), rotational springs (ks r^2 of each contact, the bonds' bending and twist), the
+// viscous dashpots on the same modes (the larger of the normal and the shear dashpot of each
+// contact for translation, the shear dashpot's arm r for rotation), and the contact count.
+struct ModeLoads {
+  std::vector<double> k_move, k_turn, c_move, c_turn;
+  std::vector<int> touching;
+  explicit ModeLoads(std::size_t n) : k_move(n, 0.0), k_turn(n, 0.0), c_move(n, 0.0), c_turn(n, 0.0), touching(n, 0) {}
+};
+
+// The larger of a contact's normal and shear dashpot, and its shear dashpot.
+std::array<double, 2> contact_dashpots(const Model& model, double kn, double ks, double inv_mass_sum,
+                                       double rotation_terms) {
+  const LinearContact c = make_linear_contact(
+      kn, ks, 0.0, inv_mass_sum,
+      shear_dashpot_inverse_mass(model.damping.shear_mass_with_rotation, inv_mass_sum, rotation_terms),
+      model.damping.viscous);
+  return {std::max(c.normal_damping, c.shear_damping), c.shear_damping};
+}
+
+double rotation_arm(const Particles& p, Index i) { return p.radius[i] * p.radius[i] * p.inv_inertia[i]; }
+
+void load_modes(const Model& model, const Data& d, ModeLoads& m) {
   const Particles& p = d.particles;
-  const std::size_t n = p.size();
-  // Per particle: translational springs (the larger of kn and ks of each contact), rotational
-  // springs (ks r^2 of each contact, the bonds' bending and twist), and the contact count.
-  std::vector<double> k_move(n, 0.0), k_turn(n, 0.0);
-  // ... and the viscous dashpots on the same modes (the larger of the normal and the shear
-  // dashpot of each contact for translation, the shear dashpot's arm r for rotation).
-  std::vector<double> c_move(n, 0.0), c_turn(n, 0.0);
-  std::vector<int> touching(n, 0);
-  const double beta = model.damping.viscous;
-  auto dashpots = [&](double kn, double ks, double inv_mass_sum, double rotation_terms) {
-    const LinearContact c = make_linear_contact(
-        kn, ks, 0.0, inv_mass_sum,
-        shear_dashpot_inverse_mass(model.damping.shear_mass_with_rotation, inv_mass_sum, rotation_terms), beta);
-    return std::array<double, 2>{std::max(c.normal_damping, c.shear_damping), c.shear_damping};
-  };
-  auto arm = [&](Index i) { return p.radius[i] * p.radius[i] * p.inv_inertia[i]; };
   for (std::size_t k = 0; k < d.pairs.size(); ++k) {
     const Index i = d.pairs.i[k], j = d.pairs.j[k];
     const double reach = p.radius[i] + p.radius[j];
     if ((p.position[j] - p.position[i]).squaredNorm() >= reach * reach) continue;
     const double ks = in_series(p.ks[i], p.ks[j]);
     const double kc = std::max(in_series(p.kn[i], p.kn[j]), ks);
-    k_move[i] += kc; k_move[j] += kc;
-    k_turn[i] += ks * p.radius[i] * p.radius[i];
-    k_turn[j] += ks * p.radius[j] * p.radius[j];
-    const auto c = dashpots(in_series(p.kn[i], p.kn[j]), ks, p.inv_mass[i] + p.inv_mass[j], arm(i) + arm(j));
-    c_move[i] += c[0]; c_move[j] += c[0];
-    c_turn[i] += c[1] * p.radius[i] * p.radius[i];
-    c_turn[j] += c[1] * p.radius[j] * p.radius[j];
-    ++touching[i]; ++touching[j];
+    m.k_move[i] += kc; m.k_move[j] += kc;
+    m.k_turn[i] += ks * p.radius[i] * p.radius[i];
+    m.k_turn[j] += ks * p.radius[j] * p.radius[j];
+    const auto c = contact_dashpots(model, in_series(p.kn[i], p.kn[j]), ks, p.inv_mass[i] + p.inv_mass[j],
+                                    rotation_arm(p, i) + rotation_arm(p, j));
+    m.c_move[i] += c[0]; m.c_move[j] += c[0];
+    m.c_turn[i] += c[1] * p.radius[i] * p.radius[i];
+    m.c_turn[j] += c[1] * p.radius[j] * p.radius[j];
+    ++m.touching[i]; ++m.touching[j];
   }
   for (std::size_t k = 0; k < d.wall_contacts.size(); ++k) {
     const Index i = d.wall_contacts.particle[k];
     const Wall& w = model.walls[d.wall_contacts.wall[k]];
     if (w.distance(p.position[i]) >= p.radius[i]) continue;
     const double ks = in_series(p.ks[i], w.ks);
-    k_move[i] += std::max(in_series(p.kn[i], w.kn), ks);
-    k_turn[i] += ks * p.radius[i] * p.radius[i];
-    const auto c = dashpots(in_series(p.kn[i], w.kn), ks, p.inv_mass[i], arm(i));
-    c_move[i] += c[0];
-    c_turn[i] += c[1] * p.radius[i] * p.radius[i];
-    ++touching[i];
+    m.k_move[i] += std::max(in_series(p.kn[i], w.kn), ks);
+    m.k_turn[i] += ks * p.radius[i] * p.radius[i];
+    const auto c = contact_dashpots(model, in_series(p.kn[i], w.kn), ks, p.inv_mass[i], rotation_arm(p, i));
+    m.c_move[i] += c[0];
+    m.c_turn[i] += c[1] * p.radius[i] * p.radius[i];
+    ++m.touching[i];
   }
   for (std::size_t b = 0; b < d.bonds.size(); ++b) {
     if (!d.bonds.intact[b]) continue;
@@ -64,10 +72,20 @@ TimeStepLimits time_step_limits(const Model& model, Data& d) {
     const BondBeam beam = make_bond_beam(model.bond, p.radius[i], p.radius[j]);
     const double kb = std::max(beam.kn_area, beam.ks_area);
     const double kt = std::max(beam.kn_inertia, beam.ks_polar);
-    k_move[i] += kb; k_move[j] += kb;
-    k_turn[i] += kt + beam.ks_area * p.radius[i] * p.radius[i];
-    k_turn[j] += kt + beam.ks_area * p.radius[j] * p.radius[j];
+    m.k_move[i] += kb; m.k_move[j] += kb;
+    m.k_turn[i] += kt + beam.ks_area * p.radius[i] * p.radius[i];
+    m.k_turn[j] += kt + beam.ks_area * p.radius[j] * p.radius[j];
   }
+}
+
+}  // namespace
+
+TimeStepLimits time_step_limits(const Model& model, Data& d) {
+  update_neighbors(model, d);
+  const Particles& p = d.particles;
+  const std::size_t n = p.size();
+  ModeLoads m(n);
+  load_modes(model, d, m);
   // A mode of mass M, spring K and dashpot C steps stably under central differences (the
   // dashpot on the lagged velocity) while K/M dt^2 + 2 C/M dt < 4; the modes of neighbours
   // coupled through their contacts reach up to twice a particle's own K and C (Gershgorin),
@@ -78,16 +96,18 @@ TimeStepLimits time_step_limits(const Model& model, Data& d) {
   TimeStepLimits out{1e300, 1e300, 1e300};
   for (std::size_t i = 0; i < n; ++i) {
     if (p.inv_mass[i] <= 0.0) continue;
-    const int missing = std::max(0, 6 - touching[i]);
+    // A particle with fewer than six contacts is given the rest as contacts with its own kind.
+    const int missing = std::max(0, 6 - m.touching[i]);
     const double kn_self = in_series(p.kn[i], p.kn[i]), ks_self = in_series(p.ks[i], p.ks[i]);
-    const double km = k_move[i] + missing * std::max(kn_self, ks_self);
-    const double kr = k_turn[i] + missing * ks_self * p.radius[i] * p.radius[i];
+    const double km = m.k_move[i] + missing * std::max(kn_self, ks_self);
+    const double kr = m.k_turn[i] + missing * ks_self * p.radius[i] * p.radius[i];
     if (km > 0.0) out.estimate = std::min(out.estimate, std::sqrt(1.0 / (p.inv_mass[i] * km)));
     if (kr > 0.0) out.stable = std::min(out.stable, std::sqrt(1.0 / (p.inv_inertia[i] * kr)));
-    if (beta > 0.0) {
-      const auto self = dashpots(kn_self, ks_self, 2.0 * p.inv_mass[i], 2.0 * arm(static_cast<Index>(i)));
-      const double cm = c_move[i] + missing * self[0];
-      const double cr = c_turn[i] + missing * self[1] * p.radius[i] * p.radius[i];
+    if (model.damping.viscous > 0.0) {
+      const auto self = contact_dashpots(model, kn_self, ks_self, 2.0 * p.inv_mass[i],
+                                         2.0 * rotation_arm(p, static_cast<Index>(i)));
+      const double cm = m.c_move[i] + missing * self[0];
+      const double cr = m.c_turn[i] + missing * self[1] * p.radius[i] * p.radius[i];
       if (km > 0.0) out.dashpots = std::min(out.dashpots, damped_limit(km * p.inv_mass[i], cm * p.inv_mass[i]));
       if (kr > 0.0) out.dashpots = std::min(out.dashpots, damped_limit(kr * p.inv_inertia[i], cr * p.inv_inertia[i]));
     }
