@@ -1,5 +1,6 @@
 // The soilbin command line: reads scene files and hands them to sim, geometry and render.
 #include <CLI/CLI.hpp>
+#include <array>
 #include <cstdio>
 #include <exception>
 
@@ -25,14 +26,7 @@ void add_case_options(CLI::App* c, int& case_index, bool& collect) {
   c->add_flag("--collect", collect, "run nothing: read the finished cases and write the tables and figures");
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"soilbin: a DEM virtual soil bin for tillage tools"};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", "soilbin 0.1.0");
-
-  soilbin::BedOptions bed;
+CLI::App* add_bed_command(CLI::App& app, soilbin::BedOptions& bed) {
   CLI::App* bed_cmd = app.add_subcommand("bed", "build (or reuse from the cache) the settled, bonded bed of a scene");
   bed_cmd->add_option("scene", bed.scene, "scene file (TOML)")->required()->check(CLI::ExistingFile);
   bed_cmd->add_option("--out", bed.out, "output folder for summary.json");
@@ -46,16 +40,20 @@ int main(int argc, char** argv) {
                       "LIGGGHTS data file (.data, .lmp, .liggghts)");
   bed_cmd->add_option("--format", bed.format, "the export's format when its extension does not say")
       ->check(CLI::IsMember({"csv", "liggghts"}));
+  return bed_cmd;
+}
 
-  soilbin::ToolOptions tool;
+CLI::App* add_tool_command(CLI::App& app, soilbin::ToolOptions& tool) {
   CLI::App* tool_cmd = app.add_subcommand("tool", "build the scene's tool, check it, and write it as STL");
   tool_cmd->add_option("scene", tool.scene, "scene file (TOML) with a [tool] table")->required()->check(CLI::ExistingFile);
   tool_cmd->add_option("--stl", tool.stl, "write the mounted tool (bed coordinates) to this STL file");
   tool_cmd->add_flag("--ascii", tool.ascii, "ASCII STL instead of binary");
   tool_cmd->add_option("--png", tool.png, "draw the tool (side view and a close-up of its point) into this PNG");
   tool_cmd->add_flag("--json", tool.json, "print the description as JSON on stdout");
+  return tool_cmd;
+}
 
-  soilbin::RunOptions run;
+CLI::App* add_run_command(CLI::App& app, soilbin::RunOptions& run) {
   CLI::App* run_cmd = app.add_subcommand("run", "one pass of the scene's tool through its bed: force.csv, summary.json");
   run_cmd->add_option("scene", run.scene, "scene file (TOML) with a [tool] table")->required()->check(CLI::ExistingFile);
   run_cmd->add_option("--out", run.out, "output folder");
@@ -69,8 +67,10 @@ int main(int argc, char** argv) {
       run_cmd->add_flag("--resume", run.resume, "continue a killed run from its folder's checkpoint (pass.sbck)");
   run_cmd->add_flag("--overwrite", run.overwrite, "replace the results of an earlier run in the output folder")
       ->excludes(resume_flag);
+  return run_cmd;
+}
 
-  soilbin::RenderOptions render;
+CLI::App* add_render_command(CLI::App& app, soilbin::RenderOptions& render) {
   CLI::App* render_cmd = app.add_subcommand("render", "draw a figure of a snapshot written by a run (snapshot_*.sbsn)");
   render_cmd->add_option("snapshot", render.snapshot, "snapshot file")->required()->check(CLI::ExistingFile);
   render_cmd->add_option("--view", render.view, "side, front or 3d")
@@ -89,8 +89,10 @@ int main(int argc, char** argv) {
       ->expected(3);
   render_cmd->add_flag("--bonds", render.bonds, "force field: draw intact bonds beneath the network");
   render_cmd->add_flag("--json", render.json, "print what was drawn and measured as JSON");
+  return render_cmd;
+}
 
-  soilbin::StudyOptions study;
+std::array<CLI::App*, 2> add_study_commands(CLI::App& app, soilbin::StudyOptions& study) {
   CLI::App* cal_cmd = app.add_subcommand("calibrate", "sweep the study's parameter on its calibration tool");
   CLI::App* study_cmd = app.add_subcommand("study", "calibrate, then predict every point; report.md and figures");
   for (CLI::App* c : {cal_cmd, study_cmd}) {
@@ -102,8 +104,10 @@ int main(int argc, char** argv) {
     c->add_flag("--json", study.json, "with --dry-run: the estimate as JSON");
     c->add_flag("--overwrite", study.overwrite, "run finished cases again (the folder's earlier results are replaced)");
   }
+  return {cal_cmd, study_cmd};
+}
 
-  soilbin::SweepOptions sweep;
+CLI::App* add_sweep_command(CLI::App& app, soilbin::SweepOptions& sweep) {
   CLI::App* sweep_cmd =
       app.add_subcommand("sweep", "vary scene keys over base scenes and bed seeds: sweep.csv with standard errors");
   sweep_cmd->add_option("sweep", sweep.file, "sweep file (TOML)")->required()->check(CLI::ExistingFile);
@@ -113,8 +117,10 @@ int main(int argc, char** argv) {
   sweep_cmd->add_flag("--dry-run", sweep.dry_run, "print what the cases not finished would need (memory, disk, time) and stop");
   sweep_cmd->add_flag("--json", sweep.json, "with --dry-run: the estimate as JSON");
   sweep_cmd->add_flag("--overwrite", sweep.overwrite, "run finished (or stale) cases again");
+  return sweep_cmd;
+}
 
-  soilbin::SoilTestOptions soil;
+CLI::App* add_soiltest_command(CLI::App& app, soilbin::SoilTestOptions& soil) {
   CLI::App* soil_cmd = app.add_subcommand("soiltest", "virtual soil tests on the scene's soil: direct shear or cone penetration");
   soil_cmd->add_option("scene", soil.scene, "scene file (TOML)")->required()->check(CLI::ExistingFile);
   soil_cmd->add_option("--test", soil.test, "shear (Mohr-Coulomb c and phi) or cone (cone index against depth)")
@@ -137,20 +143,26 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   soil_cmd->add_flag("--json", soil.json, "print the summary as JSON on stdout");
   soil_cmd->add_flag("--overwrite", soil.overwrite, "replace the results of an earlier test in the output folder");
+  return soil_cmd;
+}
 
-  soilbin::SceneOptions scene;
+CLI::App* add_scene_command(CLI::App& app, soilbin::SceneOptions& scene) {
   CLI::App* scene_cmd =
       app.add_subcommand("scene", "print the resolved scene (includes and --set applied), each value with its file and line");
   scene_cmd->add_option("scene", scene.scene, "scene file (TOML)")->required()->check(CLI::ExistingFile);
   scene_cmd->add_option("--set", scene.settings, "KEY=VALUE: set a scene key (repeatable)")->allow_extra_args(false);
   scene_cmd->add_flag("--json", scene.json, "print {key: {value, origin}} as JSON");
+  return scene_cmd;
+}
 
-  soilbin::KeysOptions keys;
+CLI::App* add_keys_command(CLI::App& app, soilbin::KeysOptions& keys) {
   CLI::App* keys_cmd = app.add_subcommand("keys", "every scene key with its default, range, unit and meaning (Markdown)");
   keys_cmd->add_option("--update", keys.update, "write the section of scene keys of this Markdown file afresh (docs/scenes.md)")
       ->check(CLI::ExistingFile);
+  return keys_cmd;
+}
 
-  soilbin::EstimateOptions est;
+CLI::App* add_estimate_command(CLI::App& app, soilbin::EstimateOptions& est) {
   CLI::App* est_cmd = app.add_subcommand(
       "estimate", "analytic draft of a narrow tine from c and phi (wedge and crescents, lateral flow below the critical depth)");
   est_cmd->add_option("--width", est.tine.width, "tine width, m")->required()->check(CLI::PositiveNumber);
@@ -164,6 +176,36 @@ int main(int argc, char** argv) {
   est_cmd->add_option("--tool-friction", est.tool_friction, "soil-tool friction coefficient (default 0.5)")
       ->check(CLI::NonNegativeNumber);
   est_cmd->add_flag("--json", est.json, "print the estimate as JSON");
+  return est_cmd;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"soilbin: a DEM virtual soil bin for tillage tools"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "soilbin 0.1.0");
+
+  soilbin::BedOptions bed;
+  soilbin::ToolOptions tool;
+  soilbin::RunOptions run;
+  soilbin::RenderOptions render;
+  soilbin::StudyOptions study;
+  soilbin::SweepOptions sweep;
+  soilbin::SoilTestOptions soil;
+  soilbin::SceneOptions scene;
+  soilbin::KeysOptions keys;
+  soilbin::EstimateOptions est;
+  CLI::App* bed_cmd = add_bed_command(app, bed);
+  CLI::App* tool_cmd = add_tool_command(app, tool);
+  CLI::App* run_cmd = add_run_command(app, run);
+  CLI::App* render_cmd = add_render_command(app, render);
+  const auto [cal_cmd, study_cmd] = add_study_commands(app, study);
+  CLI::App* sweep_cmd = add_sweep_command(app, sweep);
+  CLI::App* soil_cmd = add_soiltest_command(app, soil);
+  CLI::App* scene_cmd = add_scene_command(app, scene);
+  CLI::App* keys_cmd = add_keys_command(app, keys);
+  CLI::App* est_cmd = add_estimate_command(app, est);
 
   CLI11_PARSE(app, argc, argv);
   try {
