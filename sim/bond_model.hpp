@@ -10,6 +10,7 @@
 #include "sim/bond_beam.hpp"
 #include "sim/contact_list.hpp"
 #include "sim/model.hpp"
+#include "sim/pair_law.hpp"
 
 namespace soilbin {
 
@@ -22,6 +23,11 @@ inline BondBeam make_bond_beam(const BondParams& bp, double r_i, double r_j) {
   const double inv_area = inv_r * inv_r * (1.0 / kPi);
   return BondBeam{bp.kn * area, bp.ks * area, bp.ks * polar, bp.kn * inertia,
                   inv_area, 4.0 * inv_area * inv_r, bp.normal_strength, bp.shear_strength};
+}
+
+// The beam's constants as the law's (sim/pair_law.inc) scalar lanes read them.
+inline scalar_law::BeamConstants<double> law_constants(const BondBeam& b) {
+  return {b.kn_area, b.ks_area, b.ks_polar, b.kn_inertia, b.inv_area, b.r_over_i, b.normal_strength, b.shear_strength};
 }
 
 }  // namespace soilbin

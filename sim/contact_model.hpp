@@ -33,6 +33,11 @@ inline double shear_dashpot_inverse_mass(bool with_rotation, double inv_mass_sum
   return with_rotation ? inv_mass_sum + rotation_terms : inv_mass_sum;
 }
 
+// The contact's constants as the law's (sim/pair_law.inc) scalar lanes read them.
+inline scalar_law::ContactConstants<double> law_constants(const LinearContact& c) {
+  return {c.kn, c.ks, c.friction, c.normal_damping, c.shear_damping, c.sliding_damping};
+}
+
 // n points from i to the other body, overlap > 0, v_rel is the other body's velocity
 // relative to i at the contact point. Updates the shear history `shear` (force on i)
 // and returns the total force on i. `normal_spring` receives kn * overlap.
@@ -40,8 +45,7 @@ inline double shear_dashpot_inverse_mass(bool with_rotation, double inv_mass_sum
 inline Vec3 linear_contact_force(const LinearContact& c, const Vec3& n, double overlap,
                                  const Vec3& v_rel, double dt, Vec3& shear, double& normal_spring) {
   using namespace scalar_law;
-  const ContactConstants<double> constants{c.kn, c.ks, c.friction, c.normal_damping, c.shear_damping, c.sliding_damping};
-  const ContactForce<double> out = contact_force(constants, lanes(n), overlap, lanes(v_rel), dt, lanes(shear));
+  const ContactForce<double> out = contact_force(law_constants(c), lanes(n), overlap, lanes(v_rel), dt, lanes(shear));
   shear = vec(out.shear);
   normal_spring = out.normal;
   return vec(out.force);

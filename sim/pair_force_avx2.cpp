@@ -118,7 +118,7 @@ static_assert(sizeof(Kinematics) >= offsetof(Kinematics, wy) + 4 * sizeof(float)
 struct Lane4 {
   D4 v;
   Lane4() = default;
-  Lane4(double s) : v(_mm256_set1_pd(s)) {}  // NOLINT: a constant in every lane
+  Lane4(double s) : v(_mm256_set1_pd(s)) {}  // implicit: the law writes L(0.5) and the like
   explicit Lane4(D4 raw) : v(raw) {}
 };
 // A lane mask: all bits set where true.

@@ -67,8 +67,6 @@ inline std::size_t pair_force(const PairKernel& c, std::ptrdiff_t k) {
     return 0;
   }
   const PairLaw& law = c.law[c.law_index(ka.law_class, kb.law_class, k)];
-  const LinearContact& cl = law.contact;
-  const BondBeam& bb = law.beam;
   const BondList& bl = *c.bonds;
   const std::size_t q = static_cast<std::size_t>(bond);
   auto stored_bond = [&] {
@@ -76,9 +74,7 @@ inline std::size_t pair_force(const PairKernel& c, std::ptrdiff_t k) {
   };
   const PairOutput<double, bool> out = pair_law(
       a, b, delta, reach, dist2, touching, bonded, bonded,
-      ContactConstants<double>{cl.kn, cl.ks, cl.friction, cl.normal_damping, cl.shear_damping, cl.sliding_damping},
-      BeamConstants<double>{bb.kn_area, bb.ks_area, bb.ks_polar, bb.kn_inertia, bb.inv_area, bb.r_over_i,
-                            bb.normal_strength, bb.shear_strength},
+      law_constants(law.contact), law_constants(law.beam),
       lanes(c.shear[k]), stored_bond,
       [&](const V3<double>& shear, double normal) {
         c.shear[k] = vec(shear);

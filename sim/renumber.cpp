@@ -46,9 +46,7 @@ void take_particles(Data& d, const std::vector<Index>& order) {
     if (v.size() != n)
       throw std::logic_error(std::string("list reference ") + name + " has " + std::to_string(v.size()) +
                              " entries, the particles " + std::to_string(n));
-    std::remove_reference_t<decltype(v)> out(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[order[k]];
-    v.swap(out);
+    take_entries(v, order);
   };
   take_reference(d.position_at_build, "position_at_build");
   take_reference(d.radius_at_build, "radius_at_build");

@@ -1,9 +1,5 @@
 #pragma once
 // Springs in series, shared by the contact laws of pairs, walls and tools.
-#include <cmath>
-
-#include "core/vec.hpp"
-
 namespace soilbin {
 
 // Springs in series: the contact of two particles whose own stiffnesses are a and b.

@@ -26,6 +26,14 @@ void resize_arrays(List& list, std::size_t n) {
   List::each_array(list, [n](const char*, auto& v, const auto& fill, Role) { v.resize(n, fill); });
 }
 
+// The entries order[0..m) of v, in that order, as v's new entries.
+template <class T, class Order>
+void take_entries(std::vector<T>& v, const std::vector<Order>& order) {
+  std::vector<T> out(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[static_cast<std::size_t>(order[k])];
+  v.swap(out);
+}
+
 // The rows order[0..m) of `list`, in that order, as its new rows: the state carried, links and
 // per-step arrays refilled. Throws std::logic_error naming an array whose length is not the list's.
 template <class List, class Order>
@@ -39,18 +47,20 @@ void take_rows(List& list, const std::vector<Order>& order, const char* what) {
       v.assign(order.size(), fill);
       return;
     }
-    std::remove_reference_t<decltype(v)> out(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) out[k] = v[static_cast<std::size_t>(order[k])];
-    v.swap(out);
+    take_entries(v, order);
   });
 }
 
 // Appends the rows of `from` (a list of the same kind) to those of `list`, every array.
 template <class List>
 void append_rows(List& list, const List& from) {
-  const void* arrays[32];
+  constexpr int kMostArrays = 32;  // (a list has a dozen at most)
+  const void* arrays[kMostArrays];
   int count = 0;
-  List::each_array(from, [&](const char*, const auto& v, const auto&, Role) { arrays[count++] = &v; });
+  List::each_array(from, [&](const char* name, const auto& v, const auto&, Role) {
+    if (count == kMostArrays) throw std::logic_error(std::string("append_rows: too many arrays, at ") + name);
+    arrays[count++] = &v;
+  });
   count = 0;
   List::each_array(list, [&](const char*, auto& v, const auto&, Role) {
     const auto& w = *static_cast<const std::remove_reference_t<decltype(v)>*>(arrays[count++]);
