@@ -1,19 +1,19 @@
 #pragma once
 // One pass of a scene's tool through its bed: the core of `soilbin run`, also used by
-// the calibration and the study.
-#include <stdexcept>
+// the calibration, the study and the sweep. The loop is app/run_driver.hpp; what the pass
+// records and writes on the way are its observers (force_recorder, snapshot_writer,
+// vtk_frames, checkpointer), and its files at the end pass_summary.
 #include <string>
 #include <vector>
 
+#include "app/checkpointer.hpp"
+#include "app/force_recorder.hpp"
 #include "app/output_folder.hpp"
+#include "app/run_state_check.hpp"
 #include "app/scene.hpp"
 #include "sim/world.hpp"
 
 namespace soilbin {
-
-struct ForceRow {
-  double time, tip, fx, fy, fz, mx, my, mz;  // the soil's force and moment on the tool
-};
 
 // Disturbed areas (cm^2) at the pass's first snapshot, on the front and side slices, by speed
 // and by displacement (-1: none measured).
@@ -31,14 +31,6 @@ struct PassResult {
   bool bed_cached = false;
 };
 
-// A pass stopped because an output could not be written (a full disk, a file-size limit):
-// `resumable` when a checkpoint is on disk to go on from once there is room. (A case folder
-// that failed this way stays resumable; it is not marked failed.)
-struct ResumableError : std::runtime_error {
-  ResumableError(const std::string& what, bool can_resume) : std::runtime_error(what), resumable(can_resume) {}
-  bool resumable;
-};
-
 // Runs the pass and writes force.csv, summary.json and force.png into `out_dir`, claimed
 // under `policy` (an earlier run's folder is refused unless told otherwise). While it runs it
 // keeps a checkpoint there (pass.sbck, removed at the end); FolderPolicy::resume continues
@@ -46,11 +38,6 @@ struct ResumableError : std::runtime_error {
 // be written stops it with a ResumableError after a fresh checkpoint where one fits.
 PassResult run_pass(const Scene& scene, const std::string& out_dir, bool quiet,
                     FolderPolicy policy = FolderPolicy::refuse);
-
-// Stops a run (throws, naming the step, the particle and the likely cause) when the state is
-// no longer finite or a particle has gone through the bin's floor or walls, which only an
-// unstable step does. The pass calls it every 100 steps; its last checkpoint stays on disk.
-void check_run_state(const Scene& scene, const Data& data, std::uint64_t step);
 
 // Reads a finished pass back from `out_dir` (summary.json and force.csv); throws naming the
 // file if it is missing or damaged.

@@ -30,6 +30,7 @@ add_executable(soilbin_tests
   test_render.cpp
   test_golden.cpp
   test_run_state.cpp
+  test_run_driver.cpp
   test_sweep.cpp
   test_soiltest.cpp
   test_study_json.cpp

@@ -61,7 +61,8 @@ inline int wait_for(pid_t pid) {
 // A pass's summary.json without what depends on the clock and the process (for comparing a
 // resumed pass with an uninterrupted one).
 inline nlohmann::json without_timing(nlohmann::json j) {
-  for (const char* key : {"wall_seconds", "bed_cached", "threads", "seconds_by_stage", "seconds_in_list_builds"})
+  for (const char* key : {"wall_seconds", "bed_cached", "threads", "seconds_by_stage", "seconds_in_list_builds",
+                          "state_checks"})
     j.erase(key);
   return j;
 }
