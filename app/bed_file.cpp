@@ -89,11 +89,14 @@ bool is_section_name(const std::vector<std::string>& w) {
   return !w.empty() && std::isalpha(static_cast<unsigned char>(w[0][0]));
 }
 
-// LAMMPS's read_data layout: a title line, header lines ("N atoms", "lo hi xlo xhi", ...),
-// then sections, each a name line followed by its rows.
-void read_data_file(BedFile& f, const std::vector<std::string>& lines) {
-  std::map<std::string, std::size_t> count, count_line;  // "atoms", "bonds": from the header
+// A read_data file's header: the counts it announces (and their lines) and the box.
+struct DataHeader {
+  std::map<std::string, std::size_t> count, count_line;  // "atoms", "bonds"
   double box[3][2] = {{0, 0}, {0, 0}, {0, 0}};
+};
+
+// Reads the header lines from line index `k` up to the first section name; returns where it stopped.
+std::size_t read_data_header(const BedFile& f, const std::vector<std::string>& lines, DataHeader& h) {
   std::size_t k = 1;
   for (; k < lines.size(); ++k) {
     const std::vector<std::string> w = words(lines[k]);
@@ -101,8 +104,8 @@ void read_data_file(BedFile& f, const std::vector<std::string>& lines) {
     if (is_section_name(w)) break;
     const std::string last = w.back();
     if ((last == "atoms" || last == "bonds") && w.size() == 2) {
-      count[last] = static_cast<std::size_t>(to_id(f.path, k + 1, "the number of " + last, w[0]));
-      count_line[last] = k + 1;
+      h.count[last] = static_cast<std::size_t>(to_id(f.path, k + 1, "the number of " + last, w[0]));
+      h.count_line[last] = k + 1;
     }
     if (w.size() == 6 && w[3] == "xy")
       for (int t = 0; t < 3; ++t)
@@ -110,11 +113,85 @@ void read_data_file(BedFile& f, const std::vector<std::string>& lines) {
           fail_at(f.path, k + 1, "a tilted (triclinic) box: soilbin reads orthogonal boxes");
     for (int a = 0; a < 3; ++a)
       if (w.size() == 4 && w[2] == std::string(1, "xyz"[a]) + "lo")
-        for (int e = 0; e < 2; ++e) box[a][e] = to_number(f.path, k + 1, "the box", w[e]);
+        for (int e = 0; e < 2; ++e) h.box[a][e] = to_number(f.path, k + 1, "the box", w[e]);
   }
+  return k;
+}
+
+// The sections' rows, read into the bed file as they come.
+struct DataSections {
+  BedFile& f;
+  const DataHeader& header;
   std::unordered_map<Index, std::size_t> at;  // sphere id -> its index in f.spheres
   std::size_t velocities = 0;
   std::vector<std::size_t> velocity_line;  // each sphere's line in Velocities (0: none yet)
+
+  void atom(const std::vector<std::string>& w, std::size_t n, const std::string& style, std::size_t head_line) {
+    if (!style.empty() && style != "granular" && style != "sphere")
+      fail_at(f.path, head_line, "Atoms in style '" + style + "': soilbin reads atom_style granular (or sphere)");
+    if (w.size() != 7 && w.size() != 10)
+      fail_at(f.path, n, std::to_string(w.size()) + " columns in Atoms, where atom_style granular has 7 "
+                         "(id type diameter density x y z) or 10 (and the image flags)");
+    BedFileSphere s;
+    s.id = to_atom(f.path, n, "the atom id", w[0]);
+    s.radius = 0.5 * to_number(f.path, n, "the diameter", w[2]);
+    for (int a = 0; a < 3; ++a) {
+      s.position[a] = to_number(f.path, n, std::string(1, "xyz"[a]), w[4 + a]);
+      if (w.size() == 10)
+        s.position[a] += to_number(f.path, n, "an image flag", w[7 + a]) * (header.box[a][1] - header.box[a][0]);
+    }
+    s.line = n;
+    if (const auto [it, fresh] = at.emplace(s.id, f.spheres.size()); !fresh)
+      fail_at(f.path, n, "atom id " + w[0] + " again (first on line " + std::to_string(f.spheres[it->second].line) + ")");
+    f.spheres.push_back(s);
+  }
+
+  void velocity(const std::vector<std::string>& w, std::size_t n) {
+    if (w.size() != 7) fail_at(f.path, n, std::to_string(w.size()) + " columns in Velocities, where granular has 7 (id vx vy vz wx wy wz)");
+    velocity_line.resize(f.spheres.size(), 0);
+    const auto it = at.find(to_atom(f.path, n, "the atom id", w[0]));
+    if (it == at.end()) fail_at(f.path, n, "a velocity of atom " + w[0] + ", which is not in Atoms (before it)");
+    if (velocity_line[it->second] != 0)
+      fail_at(f.path, n, "a second velocity of atom " + w[0] + " (the first on line " +
+                             std::to_string(velocity_line[it->second]) + ")");
+    velocity_line[it->second] = n;
+    BedFileSphere& s = f.spheres[it->second];
+    for (int a = 0; a < 3; ++a) {
+      s.velocity[a] = to_number(f.path, n, "a velocity", w[1 + a]);
+      s.spin[a] = to_number(f.path, n, "an angular velocity", w[4 + a]);
+    }
+    ++velocities;
+  }
+
+  void bond(const std::vector<std::string>& w, std::size_t n) {
+    if (w.size() != 4) fail_at(f.path, n, std::to_string(w.size()) + " columns in Bonds, where there are 4 (id type atom1 atom2)");
+    f.bonds.push_back({to_atom(f.path, n, "atom1", w[2]), to_atom(f.path, n, "atom2", w[3])});
+    f.bond_line.push_back(n);
+    f.has_bonds = true;
+  }
+
+  // What was read against what the header announced.
+  void check_counts() {
+    std::map<std::string, std::size_t> count = header.count, count_line = header.count_line;
+    if (f.spheres.empty()) throw std::runtime_error(f.path + ": a LIGGGHTS data file without an Atoms section");
+    if (count.count("atoms") && count["atoms"] != f.spheres.size())
+      fail_at(f.path, count_line["atoms"], "the header says " + std::to_string(count["atoms"]) + " atoms, Atoms lists " +
+                                               std::to_string(f.spheres.size()) + " distinct ones");
+    if (count.count("bonds") && count["bonds"] != f.bonds.size())
+      fail_at(f.path, count_line["bonds"], "the header says " + std::to_string(count["bonds"]) + " bonds, Bonds lists " +
+                                               std::to_string(f.bonds.size()));
+    if (velocities > 0 && velocities != f.spheres.size())
+      throw std::runtime_error(f.path + ": Velocities gives " + std::to_string(velocities) + " of the " +
+                               std::to_string(f.spheres.size()) + " atoms");
+  }
+};
+
+// LAMMPS's read_data layout: a title line, header lines ("N atoms", "lo hi xlo xhi", ...),
+// then sections, each a name line followed by its rows.
+void read_data_file(BedFile& f, const std::vector<std::string>& lines) {
+  DataHeader header;
+  std::size_t k = read_data_header(f, lines, header);
+  DataSections sections{f, header, {}, 0, {}};
   while (k < lines.size()) {
     const std::vector<std::string> head = words(lines[k]);
     const std::size_t head_line = k + 1;
@@ -128,58 +205,14 @@ void read_data_file(BedFile& f, const std::vector<std::string>& lines) {
       const std::vector<std::string> w = words(lines[k]);
       if (w.empty()) continue;
       if (is_section_name(w)) break;
-      const std::size_t n = k + 1;
-      if (section == "Atoms") {
-        if (!style.empty() && style != "granular" && style != "sphere")
-          fail_at(f.path, head_line, "Atoms in style '" + style + "': soilbin reads atom_style granular (or sphere)");
-        if (w.size() != 7 && w.size() != 10)
-          fail_at(f.path, n, std::to_string(w.size()) + " columns in Atoms, where atom_style granular has 7 "
-                             "(id type diameter density x y z) or 10 (and the image flags)");
-        BedFileSphere s;
-        s.id = to_atom(f.path, n, "the atom id", w[0]);
-        s.radius = 0.5 * to_number(f.path, n, "the diameter", w[2]);
-        for (int a = 0; a < 3; ++a) {
-          s.position[a] = to_number(f.path, n, std::string(1, "xyz"[a]), w[4 + a]);
-          if (w.size() == 10) s.position[a] += to_number(f.path, n, "an image flag", w[7 + a]) * (box[a][1] - box[a][0]);
-        }
-        s.line = n;
-        if (const auto [it, fresh] = at.emplace(s.id, f.spheres.size()); !fresh)
-          fail_at(f.path, n, "atom id " + w[0] + " again (first on line " + std::to_string(f.spheres[it->second].line) + ")");
-        f.spheres.push_back(s);
-      } else if (section == "Velocities") {
-        if (w.size() != 7) fail_at(f.path, n, std::to_string(w.size()) + " columns in Velocities, where granular has 7 (id vx vy vz wx wy wz)");
-        velocity_line.resize(f.spheres.size(), 0);
-        const auto it = at.find(to_atom(f.path, n, "the atom id", w[0]));
-        if (it == at.end()) fail_at(f.path, n, "a velocity of atom " + w[0] + ", which is not in Atoms (before it)");
-        if (velocity_line[it->second] != 0)
-          fail_at(f.path, n, "a second velocity of atom " + w[0] + " (the first on line " +
-                                 std::to_string(velocity_line[it->second]) + ")");
-        velocity_line[it->second] = n;
-        BedFileSphere& s = f.spheres[it->second];
-        for (int a = 0; a < 3; ++a) {
-          s.velocity[a] = to_number(f.path, n, "a velocity", w[1 + a]);
-          s.spin[a] = to_number(f.path, n, "an angular velocity", w[4 + a]);
-        }
-        ++velocities;
-      } else if (section == "Bonds") {
-        if (w.size() != 4) fail_at(f.path, n, std::to_string(w.size()) + " columns in Bonds, where there are 4 (id type atom1 atom2)");
-        f.bonds.push_back({to_atom(f.path, n, "atom1", w[2]), to_atom(f.path, n, "atom2", w[3])});
-        f.bond_line.push_back(n);
-        f.has_bonds = true;
-      }  // other sections (Masses, coefficients) say nothing a bed needs
+      if (section == "Atoms") sections.atom(w, k + 1, style, head_line);
+      else if (section == "Velocities") sections.velocity(w, k + 1);
+      else if (section == "Bonds") sections.bond(w, k + 1);
+      // (other sections, Masses and coefficients, say nothing a bed needs)
     }
   }
-  if (f.spheres.empty()) throw std::runtime_error(f.path + ": a LIGGGHTS data file without an Atoms section");
-  if (count.count("atoms") && count["atoms"] != f.spheres.size())
-    fail_at(f.path, count_line["atoms"], "the header says " + std::to_string(count["atoms"]) + " atoms, Atoms lists " +
-                                             std::to_string(f.spheres.size()) + " distinct ones");
-  if (count.count("bonds") && count["bonds"] != f.bonds.size())
-    fail_at(f.path, count_line["bonds"], "the header says " + std::to_string(count["bonds"]) + " bonds, Bonds lists " +
-                                             std::to_string(f.bonds.size()));
-  if (velocities > 0 && velocities != f.spheres.size())
-    throw std::runtime_error(f.path + ": Velocities gives " + std::to_string(velocities) + " of the " +
-                             std::to_string(f.spheres.size()) + " atoms");
-  f.has_motion = velocities > 0;
+  sections.check_counts();
+  f.has_motion = sections.velocities > 0;
 }
 
 // The last snapshot of a `dump custom` text file.

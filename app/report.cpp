@@ -261,15 +261,10 @@ void write_calibration_files(const Study& s, const std::string& root, const std:
   draw_plot(plot, (fs::path(root) / "calibration.png").string());
 }
 
-void write_study_report(const Study& s, const std::string& root, const std::vector<CalibrationRow>& cal, double chosen,
-                        const ReplicatedPass& at_chosen, const std::vector<ReplicatedPass>& replicated_points) {
-  std::vector<PassResult> points;  // each point's pass on the first seed: the figures and force plots
-  for (const ReplicatedPass& r : replicated_points) points.push_back(r.passes.at(0));
-  const Scene first = load_scene(s.points.empty() ? s.calibration_scene : s.points[0].scene);
-  const double from = first.run.stable_from, to = first.run.stable_to;
-  draw_plot(draft_plot(s, points, from, to, false), (fs::path(root) / "fig7_draft_vs_travel.png").string());
-  draw_plot(draft_plot(s, points, from, to, true), (fs::path(root) / "fig8_stable_section.png").string());
-  // Figure 1: the calibration subsoiler and the points, each on its shank, with Table 1's dimensions.
+namespace {
+
+// Figure 1: the calibration subsoiler and the points, each on its shank, with Table 1's dimensions.
+void draw_tools_figure(const Study& s, const std::string& root) {
   std::vector<ToolPanel> panels;
   {
     const Scene cal = load_scene(s.calibration_scene);
@@ -281,6 +276,80 @@ void write_study_report(const Study& s, const std::string& root, const std::vect
   }
   draw_tool_figure(panels, "The tools of the study (reconstructed from Table 1; docs/geometry.md)",
                    (fs::path(root) / "fig1_tools.png").string());
+}
+
+// The points ranked by draft: ours, the measurements', the paper's.
+void write_rankings(std::ostringstream& md, const Study& s, const std::vector<ReplicatedPass>& replicated_points) {
+  auto ranking = [&](auto value) {
+    std::vector<std::size_t> order(s.points.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return value(a) < value(b); });
+    std::string out;
+    for (std::size_t k : order) out += (out.empty() ? "" : " < ") + s.points[k].name;
+    return out;
+  };
+  md << "\nRanking by draft: soilbin " << ranking([&](std::size_t k) { return replicated_points[k].draft.mean; })
+     << "; measured " << ranking([&](std::size_t k) { return s.points[k].measured; });
+  if (std::all_of(s.points.begin(), s.points.end(), [](const StudyPoint& p) { return p.paper > 0; }))
+    md << "; paper " << ranking([&](std::size_t k) { return s.points[k].paper; });
+  md << ".\n\n";
+}
+
+// Disturbed areas, forces and sizes of each point's pass.
+void write_points_table(std::ostringstream& md, const Study& s, const std::vector<PassResult>& points,
+                        const std::vector<ReplicatedPass>& replicated_points) {
+  md << "| point | disturbed area, front slice (cm2) | front, by displacement (cm2) | side slice (cm2) | side, by displacement (cm2) | vertical force (N) | lateral force (N) | bonds broken | particles | steps |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|\n";
+  auto area = [&](double a) { return a >= 0 ? f("%.0f", a) : std::string("-"); };
+  for (std::size_t k = 0; k < s.points.size(); ++k)
+    md << "| " << s.points[k].name << " | " << area(points[k].disturbed.front_speed) << " | "
+       << area(points[k].disturbed.front_displacement) << " | " << area(points[k].disturbed.side_speed) << " | "
+       << area(points[k].disturbed.side_displacement) << " | "
+       << f("%.0f", replicated_points[k].vertical.mean) << " | "
+       << f("%.0f", replicated_points[k].lateral.mean) << " | " << f("%.0f", replicated_points[k].bonds_broken.mean) << " | " << points[k].particles << " | "
+       << points[k].steps << " |\n";  // (no wall time: a study split into cases gives the same bytes)
+}
+
+// One section of field figures (Figures 9 and 10): each point's images of `field` at its
+// snapshots, as its pass wrote them; nothing when no point has any.
+void write_field_figures(std::ostringstream& md, const Study& s, const std::string& root, const std::string& heading,
+                         const std::string& field, const std::string& caption) {
+  std::ostringstream part;
+  bool any = false;
+  part << "## " << heading << "\n\n";
+  for (const StudyPoint& p : s.points) {
+    const fs::path dir = fs::path(root) / "points" / p.name;
+    std::vector<std::string> images;
+    if (fs::exists(dir))
+      for (const auto& e : fs::directory_iterator(dir)) {
+        const std::string name = e.path().filename().string();
+        if (name.rfind(field + "_", 0) == 0 && e.path().extension() == ".png") images.push_back(name);
+      }
+    // side, front, then 3d; the earliest snapshot first.
+    auto rank = [](const std::string& n) { return n.find("_side_") != std::string::npos ? 0 : n.find("_front_") != std::string::npos ? 1 : 2; };
+    std::sort(images.begin(), images.end(), [&](const std::string& a, const std::string& b) {
+      return rank(a) != rank(b) ? rank(a) < rank(b) : a < b;
+    });
+    for (const std::string& name : images)
+      part << "![" << p.name << " " << name << "](points/" << p.name << "/" << name << ")\n";
+    part << "\n";
+    any = any || !images.empty();
+  }
+  part << caption << "\n\n";
+  if (any) md << part.str();
+}
+
+}  // namespace
+
+void write_study_report(const Study& s, const std::string& root, const std::vector<CalibrationRow>& cal, double chosen,
+                        const ReplicatedPass& at_chosen, const std::vector<ReplicatedPass>& replicated_points) {
+  std::vector<PassResult> points;  // each point's pass on the first seed: the figures and force plots
+  for (const ReplicatedPass& r : replicated_points) points.push_back(r.passes.at(0));
+  const Scene first = load_scene(s.points.empty() ? s.calibration_scene : s.points[0].scene);
+  const double from = first.run.stable_from, to = first.run.stable_to;
+  draw_plot(draft_plot(s, points, from, to, false), (fs::path(root) / "fig7_draft_vs_travel.png").string());
+  draw_plot(draft_plot(s, points, from, to, true), (fs::path(root) / "fig8_stable_section.png").string());
+  draw_tools_figure(s, root);
 
   std::ostringstream md;
   md << "# " << s.name << "\n\n"
@@ -296,64 +365,17 @@ void write_study_report(const Study& s, const std::string& root, const std::vect
   if (!s.set.empty()) md << "Scene keys set for every pass of the study (`[set]`):\n\n```toml\n" << s.set << "```\n\n";
   write_table3(md, s, cal, chosen, at_chosen);
   write_table4(md, s, replicated_points);
-  // Rankings: ours, the measurements', the paper's.
-  auto ranking = [&](auto value) {
-    std::vector<std::size_t> order(s.points.size());
-    std::iota(order.begin(), order.end(), std::size_t{0});
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return value(a) < value(b); });
-    std::string out;
-    for (std::size_t k : order) out += (out.empty() ? "" : " < ") + s.points[k].name;
-    return out;
-  };
-  md << "\nRanking by draft: soilbin " << ranking([&](std::size_t k) { return replicated_points[k].draft.mean; })
-     << "; measured " << ranking([&](std::size_t k) { return s.points[k].measured; });
-  if (std::all_of(s.points.begin(), s.points.end(), [](const StudyPoint& p) { return p.paper > 0; }))
-    md << "; paper " << ranking([&](std::size_t k) { return s.points[k].paper; });
-  md << ".\n\n";
-  md << "| point | disturbed area, front slice (cm2) | front, by displacement (cm2) | side slice (cm2) | side, by displacement (cm2) | vertical force (N) | lateral force (N) | bonds broken | particles | steps |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|\n";
-  auto area = [&](double a) { return a >= 0 ? f("%.0f", a) : std::string("-"); };
-  for (std::size_t k = 0; k < s.points.size(); ++k)
-    md << "| " << s.points[k].name << " | " << area(points[k].disturbed.front_speed) << " | "
-       << area(points[k].disturbed.front_displacement) << " | " << area(points[k].disturbed.side_speed) << " | "
-       << area(points[k].disturbed.side_displacement) << " | "
-       << f("%.0f", replicated_points[k].vertical.mean) << " | "
-       << f("%.0f", replicated_points[k].lateral.mean) << " | " << f("%.0f", replicated_points[k].bonds_broken.mean) << " | " << points[k].particles << " | "
-       << points[k].steps << " |\n";  // (no wall time: a study split into cases gives the same bytes)
+  write_rankings(md, s, replicated_points);
+  write_points_table(md, s, points, replicated_points);
   md << "\n![draft against travel](fig7_draft_vs_travel.png)\n\n![stable section](fig8_stable_section.png)\n\n";
-  // Figures 9 and 10: each point's fields at its first snapshot (written by its pass).
-  auto figures_of = [&](const std::string& heading, const std::string& field, const std::string& caption) {
-    std::ostringstream part;
-    bool any = false;
-    part << "## " << heading << "\n\n";
-    for (const StudyPoint& p : s.points) {
-      const fs::path dir = fs::path(root) / "points" / p.name;
-      std::vector<std::string> images;
-      if (fs::exists(dir))
-        for (const auto& e : fs::directory_iterator(dir)) {
-          const std::string name = e.path().filename().string();
-          if (name.rfind(field + "_", 0) == 0 && e.path().extension() == ".png") images.push_back(name);
-        }
-      // side, front, then 3d; the earliest snapshot first.
-      auto rank = [](const std::string& n) { return n.find("_side_") != std::string::npos ? 0 : n.find("_front_") != std::string::npos ? 1 : 2; };
-      std::sort(images.begin(), images.end(), [&](const std::string& a, const std::string& b) {
-        return rank(a) != rank(b) ? rank(a) < rank(b) : a < b;
-      });
-      for (const std::string& name : images)
-        part << "![" << p.name << " " << name << "](points/" << p.name << "/" << name << ")\n";
-      part << "\n";
-      any = any || !images.empty();
-    }
-    part << caption << "\n\n";
-    if (any) md << part.str();
-  };
-  figures_of("Velocity fields (Figure 9)", "speed",
-             "The disturbed region (red outline on the slices): particles of the slab faster than 5 % of the tool's "
-             "speed, the alpha shape of their centres widened by their radius (docs/scenes.md, [figures]).");
-  figures_of("Contact-force fields", "force",
-             "Segments join the centres of touching or bonded particles, their width and colour by the force they "
-             "carry; the tool's contacts are drawn from the particle to the contact point.");
-  figures_of("Displacement fields", "displacement", "Displacement of each particle since the start of the pass.");
+  write_field_figures(md, s, root, "Velocity fields (Figure 9)", "speed",
+                      "The disturbed region (red outline on the slices): particles of the slab faster than 5 % of the "
+                      "tool's speed, the alpha shape of their centres widened by their radius (docs/scenes.md, [figures]).");
+  write_field_figures(md, s, root, "Contact-force fields", "force",
+                      "Segments join the centres of touching or bonded particles, their width and colour by the force "
+                      "they carry; the tool's contacts are drawn from the particle to the contact point.");
+  write_field_figures(md, s, root, "Displacement fields", "displacement",
+                      "Displacement of each particle since the start of the pass.");
   write_file_atomically((fs::path(root) / "report.md").string(), md.str());
   write_file_atomically((fs::path(root) / "study.json").string(), study_json(s, cal, chosen, at_chosen, replicated_points).dump(2) + "\n");
 }

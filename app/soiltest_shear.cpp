@@ -180,10 +180,8 @@ Curve shear_at(const ShearBench& b, double sigma, Progress& progress, std::ostri
   return c;
 }
 
-}  // namespace
-
-std::string run_shear_test(const Scene& scene, const SoilTestOptions& o, const std::string& out) {
-  const auto t0 = std::chrono::steady_clock::now();
+// The bench: the test's bin (a box L x L x L/2, split at mid-height), its bed and step.
+ShearBench make_bench(const Scene& scene, const SoilTestOptions& o) {
   const double d = scene.bed.diameter;
   ShearBench b;
   b.L = o.box > 0 ? o.box : 20.0 * d;
@@ -193,9 +191,6 @@ std::string run_shear_test(const Scene& scene, const SoilTestOptions& o, const s
   const double L = b.L, H = 0.5 * L;
   b.split = 0.5 * H;
   b.speed = o.speed > 0 ? o.speed : 0.01;
-  const double speed = b.speed;
-  std::vector<double> stresses = o.normal_stresses.empty() ? std::vector<double>{5, 10, 15, 20} : o.normal_stresses;
-  std::sort(stresses.begin(), stresses.end());
   if (0.5 * d * (1.0 - scene.bed.diameter_spread) <= 0.002)
     throw std::invalid_argument(scene.file + ": the shear box's 2 mm gaps would let particles this small through");
   b.test = soil_test_scene(scene, L, L, H);
@@ -207,26 +202,11 @@ std::string run_shear_test(const Scene& scene, const SoilTestOptions& o, const s
   choose_time_step(b.model, b.bed.data, scene.run.dt_factor, scene.dt_requested);
   b.dt = b.model.dt;
   b.kn = scene.bed.material.kn;
-  const ObtainedBed& bed = b.bed;
-  const double dt = b.dt;
+  return b;
+}
 
-  std::vector<Curve> curves;
-  std::ostringstream csv;
-  csv.precision(9);
-  csv << "normal_stress_kPa,shear_displacement_m,shear_stress_kPa,normal_stress_measured_kPa,platen_rise_m\n";
-  Progress progress(o.quiet);
-  for (double sigma : stresses) curves.push_back(shear_at(b, sigma, progress, csv));
-  progress.done();
-  write_file_atomically((fs::path(out) / "shear.csv").string(), csv.str());
-
-  std::vector<double> sig, peak, residual;
-  for (const Curve& c : curves) {
-    sig.push_back(c.plane_kpa);
-    peak.push_back(c.peak_kpa);
-    residual.push_back(c.residual_kpa);
-  }
-  const MohrCoulombFit fit = fit_mohr_coulomb(sig, peak), fit_res = fit_mohr_coulomb(sig, residual);
-
+void draw_shear_plots(const std::vector<Curve>& curves, const std::vector<double>& sig, const std::vector<double>& peak,
+                      const std::vector<double>& residual, const MohrCoulombFit& fit, const std::string& out) {
   Plot curves_plot;
   curves_plot.title = "Direct shear: shear stress against shear displacement";
   curves_plot.x_label = "shear displacement (m)";
@@ -244,11 +224,39 @@ std::string run_shear_test(const Scene& scene, const SoilTestOptions& o, const s
   PlotSeries res{"residual", sig, residual, true, {}};
   envelope.series = {points, line, res};
   draw_plot(envelope, (fs::path(out) / "shear_envelope.png").string());
+}
 
-  nlohmann::ordered_json j = soil_test_summary("shear", scene, bed.report);
+}  // namespace
+
+std::string run_shear_test(const Scene& scene, const SoilTestOptions& o, const std::string& out) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<double> stresses = o.normal_stresses.empty() ? std::vector<double>{5, 10, 15, 20} : o.normal_stresses;
+  std::sort(stresses.begin(), stresses.end());
+  ShearBench b = make_bench(scene, o);
+  const double L = b.L, H = 0.5 * L;
+
+  std::vector<Curve> curves;
+  std::ostringstream csv;
+  csv.precision(9);
+  csv << "normal_stress_kPa,shear_displacement_m,shear_stress_kPa,normal_stress_measured_kPa,platen_rise_m\n";
+  Progress progress(o.quiet);
+  for (double sigma : stresses) curves.push_back(shear_at(b, sigma, progress, csv));
+  progress.done();
+  write_file_atomically((fs::path(out) / "shear.csv").string(), csv.str());
+
+  std::vector<double> sig, peak, residual;
+  for (const Curve& c : curves) {
+    sig.push_back(c.plane_kpa);
+    peak.push_back(c.peak_kpa);
+    residual.push_back(c.residual_kpa);
+  }
+  const MohrCoulombFit fit = fit_mohr_coulomb(sig, peak), fit_res = fit_mohr_coulomb(sig, residual);
+  draw_shear_plots(curves, sig, peak, residual, fit, out);
+
+  nlohmann::ordered_json j = soil_test_summary("shear", scene, b.bed.report);
   j["box_m"] = {L, L, H};
-  j["speed_m_per_s"] = speed;
-  j["dt"] = dt;
+  j["speed_m_per_s"] = b.speed;
+  j["dt"] = b.dt;
   j["sheared_to_m"] = kShearTo * L;
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   for (const Curve& c : curves)
@@ -270,7 +278,7 @@ std::string run_shear_test(const Scene& scene, const SoilTestOptions& o, const s
   write_file_atomically((fs::path(out) / "summary.json").string(), text);
   if (!o.quiet)
     std::fprintf(stderr, "shear: %zu particles; c = %.2f +- %.2f kPa, phi = %.1f deg (peak); %s/shear_envelope.png\n",
-                 bed.report.particles, fit.cohesion, fit.cohesion_se, fit.phi_deg, out.c_str());
+                 b.bed.report.particles, fit.cohesion, fit.cohesion_se, fit.phi_deg, out.c_str());
   return text;
 }
 

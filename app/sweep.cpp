@@ -258,63 +258,64 @@ void write_tables(const SweepSpec& spec, const std::vector<SweepSetting>& settin
   draw_sweep_plots(spec, settings, groups, labels, root);
 }
 
-}  // namespace
-
-int run_sweep_command(const SweepOptions& o) {
-  if (o.threads > 0) omp_set_num_threads(o.threads);
-  const SweepSpec spec = load_sweep(o.file);
-  const std::string root = out_dir(spec, o);
-  const std::vector<SweepSetting> settings = sweep_settings(spec);
-  const std::vector<SweepCase> cases = sweep_cases(spec, settings, root);
-  const std::vector<std::string> labels = sweep_scene_labels(spec.scenes);
-  if (o.case_index >= static_cast<int>(cases.size()))
-    throw std::invalid_argument("--case " + std::to_string(o.case_index) + ": the sweep has " +
-                                std::to_string(cases.size()) + " cases (0.." + std::to_string(cases.size() - 1) + ")");
-  // Every case's scene, loaded first: a mistake in any of them stops the sweep before any work.
+// A sweep as planned for the command: its cases and each case's scene, loaded first so that
+// a mistake in any of them stops the sweep before any work.
+struct PlannedSweep {
+  SweepSpec spec;
+  std::string root;
+  std::vector<SweepSetting> settings;
+  std::vector<SweepCase> cases;
+  std::vector<std::string> labels;
   std::vector<Scene> scenes;
-  for (const SweepCase& c : cases)
-    scenes.push_back(load_scene(spec.scenes[c.scene], c.overlay,
-                                o.file + " (case " + std::to_string(c.index) + ", " + settings[c.setting].label + ")"));
-  auto describe = [&](const SweepCase& c) {
+  std::string describe(const SweepCase& c) const {
     return labels[c.scene] + " " + settings[c.setting].label + (c.seed >= 0 ? " seed " + std::to_string(c.seed) : "");
-  };
-  std::vector<PlannedCase> plan;
-  for (const SweepCase& c : cases)
-    if (o.case_index < 0 || c.index == o.case_index)
-      plan.push_back({c.index, describe(c), scenes[c.index], c.dir, case_state(c.dir, scenes[c.index]) == CaseState::finished});
-  if (o.dry_run) {
-    std::printf("%s", describe_plan("sweep " + o.file, plan, o.threads, o.json).c_str());
-    return 0;
   }
-  if (!o.list && !o.collect && !o.quiet) warn_if_disk_is_short(plan, o.threads);
-  if (o.list) {
-    for (const SweepCase& c : cases)
-      std::printf("%4d  %-40s %s  [%s]\n", c.index, describe(c).c_str(), c.dir.c_str(),
-                  case_state_name(case_state(c.dir, scenes[c.index])));
-    return 0;
-  }
-  if (!o.collect) claim_output_folder(root, FolderPolicy::resume);  // cases share it; each claims its own folder
+};
 
-  std::vector<CaseResult> results(cases.size());
+PlannedSweep plan_sweep(const SweepOptions& o) {
+  PlannedSweep p;
+  p.spec = load_sweep(o.file);
+  p.root = out_dir(p.spec, o);
+  p.settings = sweep_settings(p.spec);
+  p.cases = sweep_cases(p.spec, p.settings, p.root);
+  p.labels = sweep_scene_labels(p.spec.scenes);
+  if (o.case_index >= static_cast<int>(p.cases.size()))
+    throw std::invalid_argument("--case " + std::to_string(o.case_index) + ": the sweep has " +
+                                std::to_string(p.cases.size()) + " cases (0.." + std::to_string(p.cases.size() - 1) + ")");
+  for (const SweepCase& c : p.cases)
+    p.scenes.push_back(load_scene(p.spec.scenes[c.scene], c.overlay,
+                                  o.file + " (case " + std::to_string(c.index) + ", " + p.settings[c.setting].label + ")"));
+  return p;
+}
+
+// The cases this command runs: those asked for, not finished or failed before (unless told to
+// overwrite); a case whose folder holds another scene's results is refused.
+std::vector<int> cases_to_run(const PlannedSweep& p, const SweepOptions& o) {
   std::vector<int> to_run;
-  for (const SweepCase& c : cases) {
+  for (const SweepCase& c : p.cases) {
     if (o.case_index >= 0 && c.index != o.case_index) continue;
-    const CaseState state = case_state(c.dir, scenes[c.index]);
+    const CaseState state = case_state(c.dir, p.scenes[c.index]);
     if (o.case_index >= 0 && state == CaseState::failed && !o.overwrite)
-      throw std::runtime_error("sweep case " + std::to_string(c.index) + " (" + describe(c) + ") failed before (" +
+      throw std::runtime_error("sweep case " + std::to_string(c.index) + " (" + p.describe(c) + ") failed before (" +
                                c.dir + "/failed.txt); pass --overwrite to run it again");
     if (o.collect || ((state == CaseState::finished || state == CaseState::failed) && !o.overwrite)) continue;
     if (state == CaseState::stale && !o.overwrite)
-      throw std::runtime_error("sweep case " + std::to_string(c.index) + " (" + describe(c) + "): " + c.dir +
+      throw std::runtime_error("sweep case " + std::to_string(c.index) + " (" + p.describe(c) + "): " + c.dir +
                                " holds the results of another scene (the sweep or its base scene changed since); "
                                "nothing was changed. Pass --overwrite to run it again, or --out to write elsewhere");
     to_run.push_back(c.index);
   }
+  return to_run;
+}
+
+// Runs the cases, with the sweep's ETA; a case that fails (an unstable setting, say) is
+// recorded and the sweep goes on: the other cases do not depend on it. Returns the failures.
+int run_sweep_cases(const PlannedSweep& p, const SweepOptions& o, const std::vector<int>& to_run,
+                    std::vector<CaseResult>& results) {
   const auto t0 = std::chrono::steady_clock::now();
   int failures = 0;
   for (std::size_t n = 0; n < to_run.size(); ++n) {
-    const SweepCase& c = cases[to_run[n]];
-    const Scene& scene = scenes[c.index];
+    const SweepCase& c = p.cases[to_run[n]];
     if (!o.quiet) {
       std::string eta;
       if (n > 0) {
@@ -323,38 +324,68 @@ int run_sweep_command(const SweepOptions& o) {
         eta = ", the sweep's ETA " + std::to_string(static_cast<int>(std::lround(left / 60.0))) + " min";
       }
       std::fprintf(stderr, "== sweep case %d (%zu of %zu to run%s): %s\n", c.index, n + 1, to_run.size(), eta.c_str(),
-                   describe(c).c_str());
+                   p.describe(c).c_str());
     }
     nlohmann::ordered_json j;
     j["sweep"] = o.file;
     j["case"] = c.index;
-    j["scene"] = spec.scenes[c.scene];
-    j["setting"] = settings[c.setting].label;
+    j["scene"] = p.spec.scenes[c.scene];
+    j["setting"] = p.settings[c.setting].label;
     j["seed"] = c.seed;
     j["overlay"] = c.overlay;
-    // A case that fails (an unstable setting, say) is recorded and the sweep goes on: the
-    // other cases do not depend on it.
     try {
-      results[c.index] = {true, run_case(scene, c.dir, j, o.quiet, o.overwrite)};
+      results[c.index] = {true, run_case(p.scenes[c.index], c.dir, j, o.quiet, o.overwrite)};
     } catch (const std::exception& e) {
       std::fprintf(stderr, "== sweep case %d failed: %s\n", c.index, e.what());
       ++failures;
     }
   }
-  if (o.case_index >= 0) return failures > 0 ? 1 : 0;
-  // The tables, from every finished case on disk.
+  return failures;
+}
+
+// The tables, from every finished case on disk; the number of cases not finished.
+std::size_t collect_sweep(const PlannedSweep& p, std::vector<CaseResult>& results) {
   std::size_t missing = 0;
-  for (const SweepCase& c : cases) {
+  for (const SweepCase& c : p.cases) {
     if (results[c.index].done) continue;
-    if (case_state(c.dir, scenes[c.index]) == CaseState::finished)
+    if (case_state(c.dir, p.scenes[c.index]) == CaseState::finished)
       results[c.index] = {true, read_pass(c.dir)};
     else
       ++missing;
   }
-  fs::create_directories(root);
-  write_tables(spec, settings, cases, results, root);
-  std::printf("sweep %s: %zu cases, %zu finished; %s/sweep.csv, sweep.md, cases.csv\n", spec.name.c_str(),
-              cases.size(), cases.size() - missing, root.c_str());
+  fs::create_directories(p.root);
+  write_tables(p.spec, p.settings, p.cases, results, p.root);
+  return missing;
+}
+
+}  // namespace
+
+int run_sweep_command(const SweepOptions& o) {
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  const PlannedSweep p = plan_sweep(o);
+  std::vector<PlannedCase> plan;
+  for (const SweepCase& c : p.cases)
+    if (o.case_index < 0 || c.index == o.case_index)
+      plan.push_back({c.index, p.describe(c), p.scenes[c.index], c.dir,
+                      case_state(c.dir, p.scenes[c.index]) == CaseState::finished});
+  if (o.dry_run) {
+    std::printf("%s", describe_plan("sweep " + o.file, plan, o.threads, o.json).c_str());
+    return 0;
+  }
+  if (!o.list && !o.collect && !o.quiet) warn_if_disk_is_short(plan, o.threads);
+  if (o.list) {
+    for (const SweepCase& c : p.cases)
+      std::printf("%4d  %-40s %s  [%s]\n", c.index, p.describe(c).c_str(), c.dir.c_str(),
+                  case_state_name(case_state(c.dir, p.scenes[c.index])));
+    return 0;
+  }
+  if (!o.collect) claim_output_folder(p.root, FolderPolicy::resume);  // cases share it; each claims its own folder
+  std::vector<CaseResult> results(p.cases.size());
+  const int failures = run_sweep_cases(p, o, cases_to_run(p, o), results);
+  if (o.case_index >= 0) return failures > 0 ? 1 : 0;
+  const std::size_t missing = collect_sweep(p, results);
+  std::printf("sweep %s: %zu cases, %zu finished; %s/sweep.csv, sweep.md, cases.csv\n", p.spec.name.c_str(),
+              p.cases.size(), p.cases.size() - missing, p.root.c_str());
   if (missing > 0)
     std::printf("  %zu cases not finished (soilbin sweep %s --list); the tables hold the finished ones\n", missing,
                 o.file.c_str());

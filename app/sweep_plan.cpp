@@ -142,21 +142,21 @@ std::string case_overlay(const SweepSpec& spec, const SweepSetting& setting, std
   return toml::format(doc);
 }
 
-}  // namespace
-
-SweepSpec load_sweep(const std::string& path) {
-  SweepSpec spec;
-  spec.file = path;
-  toml::value root;
+toml::value parse_sweep_file(const std::string& path) {
   {
     std::ifstream probe(path);
     if (!probe) throw SceneError("[error] sweep " + path + ": cannot open the file");
   }
   try {
-    root = toml::parse(path);
+    return toml::parse(path);
   } catch (const toml::exception& e) {
     throw SceneError("sweep " + path + " is not valid TOML:\n" + e.what());
   }
+}
+
+// The sweep's own keys: its name, base scenes, seeds, mode and [set].
+void read_sweep_top(const toml::value& root, SweepSpec& spec) {
+  const std::string& path = spec.file;
   only_keys(root, {"name", "scene", "scenes", "seeds", "mode", "set", "vary"}, "the sweep");
   const auto& top = root.as_table();
   spec.name = top.count("name") ? toml::get<std::string>(top.at("name")) : path;
@@ -181,81 +181,90 @@ SweepSpec load_sweep(const std::string& path) {
     if (!top.at("set").is_table()) fail_at(top.at("set"), "[set] must be a table", "scene keys applied to every case");
     spec.set = toml::format(top.at("set"));
   }
-  if (top.count("vary")) {
-    const toml::value& vary = top.at("vary");
-    if (!vary.is_array()) fail_at(vary, "[[vary]] must be an array of tables", "[[vary]]\\nkey = \"tool.friction\"");
-    for (const toml::value& f : vary.as_array()) {
-      if (!f.is_table()) fail_at(f, "[[vary]] must be a table", "");
-      only_keys(f, {"key", "keys", "values", "label", "seeds", "scenes"}, "[[vary]]");
-      SweepFactor factor;
-      const auto& t = f.as_table();
-      if (t.count("key") == t.count("keys")) fail_at(f, "[[vary]] needs 'key' or 'keys' (one of them)", "key = \"tool.friction\"");
-      factor.keys = strings_of(f, t.count("key") ? "key" : "keys");
-      if (factor.keys.empty()) fail_at(f, "[[vary]] keys must not be empty", "");
-      for (const std::string& k : factor.keys) {
-        if (k == "bed.seed" && !spec.seeds.empty())
-          fail_at(f, "bed.seed is varied and also given by 'seeds'", "use one of them");
-        // A value in [set] is the base this factor moves away from (its cases set the factor's
-        // value instead); a table of keys there, or a value where a table above the key belongs,
-        // would be replaced wholesale.
-        const toml::value* in_set = find_dotted(root, "set." + k);
-        if (in_set && in_set->is_table())
-          fail_at(f, "'" + k + "' is a table in [set] and varied as a value", "vary the keys inside it");
-        for (std::size_t dot = k.rfind('.'); dot != std::string::npos && dot > 0; dot = k.rfind('.', dot - 1)) {
-          const toml::value* above = find_dotted(root, "set." + k.substr(0, dot));
-          if (above && !above->is_table())
-            fail_at(f, "'" + k + "' is varied under '" + k.substr(0, dot) + "', a value in [set]", "remove one of them");
-        }
-        for (const SweepFactor& other : spec.factors)
-          for (const std::string& ok : other.keys)
-            if (ok == k || ok.rfind(k + ".", 0) == 0 || k.rfind(ok + ".", 0) == 0)
-              fail_at(f, "'" + k + "' is varied by two factors ('" + other.label + "' sets '" + ok + "')",
-                      "give each key to one factor (several keys may share one)");
+}
+
+// A varied key that clashes with the sweep's seeds, with [set], or with another factor's key.
+void check_factor_key(const toml::value& root, const toml::value& f, const std::string& k, const SweepSpec& spec) {
+  if (k == "bed.seed" && !spec.seeds.empty()) fail_at(f, "bed.seed is varied and also given by 'seeds'", "use one of them");
+  // A value in [set] is the base this factor moves away from (its cases set the factor's
+  // value instead); a table of keys there, or a value where a table above the key belongs,
+  // would be replaced wholesale.
+  const toml::value* in_set = find_dotted(root, "set." + k);
+  if (in_set && in_set->is_table()) fail_at(f, "'" + k + "' is a table in [set] and varied as a value", "vary the keys inside it");
+  for (std::size_t dot = k.rfind('.'); dot != std::string::npos && dot > 0; dot = k.rfind('.', dot - 1)) {
+    const toml::value* above = find_dotted(root, "set." + k.substr(0, dot));
+    if (above && !above->is_table())
+      fail_at(f, "'" + k + "' is varied under '" + k.substr(0, dot) + "', a value in [set]", "remove one of them");
+  }
+  for (const SweepFactor& other : spec.factors)
+    for (const std::string& ok : other.keys)
+      if (ok == k || ok.rfind(k + ".", 0) == 0 || k.rfind(ok + ".", 0) == 0)
+        fail_at(f, "'" + k + "' is varied by two factors ('" + other.label + "' sets '" + ok + "')",
+                "give each key to one factor (several keys may share one)");
+}
+
+// A factor's own seeds and base scenes, each one of the sweep's.
+void read_factor_subsets(const toml::value& f, const SweepSpec& spec, SweepFactor& factor) {
+  const auto& t = f.as_table();
+  if (t.count("seeds")) {
+    if (spec.seeds.empty()) fail_at(t.at("seeds"), "[[vary]] seeds need the sweep's own 'seeds'", "seeds = [1, 2, 3] at the top");
+    factor.seeds = seeds_of(t.at("seeds"));
+    for (std::int64_t seed : factor.seeds)
+      if (std::find(spec.seeds.begin(), spec.seeds.end(), seed) == spec.seeds.end())
+        fail_at(t.at("seeds"), "seed " + std::to_string(seed) + " is not one of the sweep's seeds",
+                "a factor's effect is paired with the base on the same seed");
+  }
+  if (t.count("scenes")) {
+    const std::vector<std::string> labels = sweep_scene_labels(spec.scenes);
+    for (const std::string& name : strings_of(f, "scenes")) {
+      const auto it = std::find(labels.begin(), labels.end(), name);
+      if (it == labels.end()) {
+        std::string known;
+        for (const std::string& l : labels) known += (known.empty() ? "" : ", ") + l;
+        fail_at(t.at("scenes"), "[[vary]] scenes: '" + name + "' is not one of the sweep's scenes", "known: " + known);
       }
-      factor.label = t.count("label") ? toml::get<std::string>(t.at("label")) : factor.keys[0];
-      if (t.count("seeds")) {
-        if (spec.seeds.empty()) fail_at(t.at("seeds"), "[[vary]] seeds need the sweep's own 'seeds'", "seeds = [1, 2, 3] at the top");
-        factor.seeds = seeds_of(t.at("seeds"));
-        for (std::int64_t seed : factor.seeds)
-          if (std::find(spec.seeds.begin(), spec.seeds.end(), seed) == spec.seeds.end())
-            fail_at(t.at("seeds"), "seed " + std::to_string(seed) + " is not one of the sweep's seeds",
-                    "a factor's effect is paired with the base on the same seed");
-      }
-      if (t.count("scenes")) {
-        const std::vector<std::string> labels = sweep_scene_labels(spec.scenes);
-        for (const std::string& name : strings_of(f, "scenes")) {
-          const auto it = std::find(labels.begin(), labels.end(), name);
-          if (it == labels.end()) {
-            std::string known;
-            for (const std::string& l : labels) known += (known.empty() ? "" : ", ") + l;
-            fail_at(t.at("scenes"), "[[vary]] scenes: '" + name + "' is not one of the sweep's scenes", "known: " + known);
-          }
-          factor.scenes.push_back(static_cast<int>(it - labels.begin()));
-        }
-      }
-      if (!t.count("values") || !t.at("values").is_array() || t.at("values").as_array().empty())
-        fail_at(f, "[[vary]] needs values = [ ... ]", "e.g. values = [0.0, 0.3]");
-      for (const toml::value& v : t.at("values").as_array()) {
-        std::vector<std::string> per_key;
-        if (factor.keys.size() > 1 && v.is_array()) {
-          if (v.as_array().size() != factor.keys.size())
-            fail_at(v, "a value of several keys needs one entry per key", std::to_string(factor.keys.size()) + " keys");
-          for (const toml::value& e : v.as_array()) per_key.push_back(literal_of(e));
-        } else {
-          per_key.assign(factor.keys.size(), literal_of(v));  // one value for every key (e.g. kn = ks)
-        }
-        factor.numbers.push_back(number_of(per_key[0]));
-        factor.values.push_back(per_key);
-      }
-      spec.factors.push_back(factor);
+      factor.scenes.push_back(static_cast<int>(it - labels.begin()));
     }
   }
-  if (spec.set.find("seed") != std::string::npos && !spec.seeds.empty() && find_dotted(root, "set.bed.seed"))
-    fail_at(top.at("set"), "bed.seed is in [set] and also given by 'seeds'", "use one of them");
-  if (spec.grid)
-    for (const SweepFactor& f : spec.factors)
-      if (!f.seeds.empty() || !f.scenes.empty())
-        throw SceneError("[error] sweep " + path + ": a grid takes no [[vary]] seeds or scenes (factor " + f.label + ")");
+}
+
+// A factor's values: one literal per key (a single value is given to every key, e.g. kn = ks).
+void read_factor_values(const toml::value& f, SweepFactor& factor) {
+  const auto& t = f.as_table();
+  if (!t.count("values") || !t.at("values").is_array() || t.at("values").as_array().empty())
+    fail_at(f, "[[vary]] needs values = [ ... ]", "e.g. values = [0.0, 0.3]");
+  for (const toml::value& v : t.at("values").as_array()) {
+    std::vector<std::string> per_key;
+    if (factor.keys.size() > 1 && v.is_array()) {
+      if (v.as_array().size() != factor.keys.size())
+        fail_at(v, "a value of several keys needs one entry per key", std::to_string(factor.keys.size()) + " keys");
+      for (const toml::value& e : v.as_array()) per_key.push_back(literal_of(e));
+    } else {
+      per_key.assign(factor.keys.size(), literal_of(v));
+    }
+    factor.numbers.push_back(number_of(per_key[0]));
+    factor.values.push_back(per_key);
+  }
+}
+
+SweepFactor read_factor(const toml::value& root, const toml::value& f, const SweepSpec& spec) {
+  if (!f.is_table()) fail_at(f, "[[vary]] must be a table", "");
+  only_keys(f, {"key", "keys", "values", "label", "seeds", "scenes"}, "[[vary]]");
+  SweepFactor factor;
+  const auto& t = f.as_table();
+  if (t.count("key") == t.count("keys")) fail_at(f, "[[vary]] needs 'key' or 'keys' (one of them)", "key = \"tool.friction\"");
+  factor.keys = strings_of(f, t.count("key") ? "key" : "keys");
+  if (factor.keys.empty()) fail_at(f, "[[vary]] keys must not be empty", "");
+  for (const std::string& k : factor.keys) check_factor_key(root, f, k, spec);
+  factor.label = t.count("label") ? toml::get<std::string>(t.at("label")) : factor.keys[0];
+  read_factor_subsets(f, spec, factor);
+  read_factor_values(f, factor);
+  return factor;
+}
+
+// Each base scene's value of each factor's first key (NaN where it has none, or not a number).
+std::vector<std::vector<double>> base_values_of(const SweepSpec& spec) {
+  std::vector<std::vector<double>> out;
   for (const std::string& scene : spec.scenes) {
     const toml::value doc = base_document(spec, scene);
     std::vector<double> values;
@@ -266,8 +275,31 @@ SweepSpec load_sweep(const std::string& path) {
                        : v->is_integer() ? static_cast<double>(v->as_integer())
                                          : std::numeric_limits<double>::quiet_NaN());
     }
-    spec.base_values.push_back(values);
+    out.push_back(values);
   }
+  return out;
+}
+
+}  // namespace
+
+SweepSpec load_sweep(const std::string& path) {
+  SweepSpec spec;
+  spec.file = path;
+  const toml::value root = parse_sweep_file(path);
+  read_sweep_top(root, spec);
+  const auto& top = root.as_table();
+  if (top.count("vary")) {
+    const toml::value& vary = top.at("vary");
+    if (!vary.is_array()) fail_at(vary, "[[vary]] must be an array of tables", "[[vary]]\\nkey = \"tool.friction\"");
+    for (const toml::value& f : vary.as_array()) spec.factors.push_back(read_factor(root, f, spec));
+  }
+  if (spec.set.find("seed") != std::string::npos && !spec.seeds.empty() && find_dotted(root, "set.bed.seed"))
+    fail_at(top.at("set"), "bed.seed is in [set] and also given by 'seeds'", "use one of them");
+  if (spec.grid)
+    for (const SweepFactor& f : spec.factors)
+      if (!f.seeds.empty() || !f.scenes.empty())
+        throw SceneError("[error] sweep " + path + ": a grid takes no [[vary]] seeds or scenes (factor " + f.label + ")");
+  spec.base_values = base_values_of(spec);
   return spec;
 }
 
