@@ -31,6 +31,7 @@ add_executable(soilbin_tests
   test_golden.cpp
   test_run_state.cpp
   test_run_driver.cpp
+  test_layout.cpp
   test_sweep.cpp
   test_soiltest.cpp
   test_study_json.cpp
@@ -48,6 +49,7 @@ target_compile_definitions(soilbin_tests PRIVATE SOILBIN_TEST_DATA="${CMAKE_CURR
                                                  SOILBIN_BAD_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/bad"
                                                  SOILBIN_REFERENCES="${CMAKE_CURRENT_SOURCE_DIR}/reference"
                                                  SOILBIN_GOLDEN="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+                                                 SOILBIN_SOURCE_ROOT="${PROJECT_SOURCE_DIR}"
                                                  SOILBIN_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}"
                                                  SOILBIN_EXE="$<TARGET_FILE:soilbin>")
 add_dependencies(soilbin_tests soilbin)
