@@ -95,7 +95,8 @@ struct DataHeader {
   double box[3][2] = {{0, 0}, {0, 0}, {0, 0}};
 };
 
-// Reads the header lines from line index `k` up to the first section name; returns where it stopped.
+// Reads the header lines (after the title line) up to the first section name; returns the
+// index of the line it stopped at.
 std::size_t read_data_header(const BedFile& f, const std::vector<std::string>& lines, DataHeader& h) {
   std::size_t k = 1;
   for (; k < lines.size(); ++k) {

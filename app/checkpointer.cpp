@@ -52,11 +52,14 @@ Data Checkpointer::resume(PassProgress* progress) {
   return data;
 }
 
-void Checkpointer::on_due(const RunMoment& m) {
-  if (m.step < m.total && m.step != on_disk_) save(m.step);  // (not the one just resumed from)
+bool Checkpointer::on_due(const RunMoment& m) {
+  if (m.step >= m.total || m.step == on_disk_) return false;  // (not the one just resumed from)
+  save(m.step);
+  return true;
 }
 
 void Checkpointer::save(std::uint64_t step) {
+  if (!data_ || !progress_) throw std::logic_error("Checkpointer::save before save_with");
   save_checkpoint(path_, *data_, run_key_, encode(progress_(step)));
   on_disk_ = step;
 }

@@ -38,12 +38,15 @@ class Checkpointer {
   // none (the run finished, or never started) or it is not this scene's.
   Data resume(PassProgress* progress);
 
-  // What to save with the state: the observers' progress at a step.
+  // What to save with the state: the observers' progress at a step (the observers must
+  // outlive every save: the pass declares them after the checkpointer but saves nothing once
+  // its files are written).
   void save_with(const Data& data, std::function<PassProgress(std::uint64_t step)> progress) {
     data_ = &data;
     progress_ = std::move(progress);
   }
-  void on_due(const RunMoment& m);  // a checkpoint, unless of the last step or of the one on disk
+  // A checkpoint, unless of the last step or of the one on disk; whether one was written.
+  bool on_due(const RunMoment& m);
   void save(std::uint64_t step);
 
   // The error to stop with when an output of step `step` failed with `e`: a fresh checkpoint

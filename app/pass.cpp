@@ -78,13 +78,17 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, Fold
   // Within a step the events come in this order, so a checkpoint holds the step's row and
   // outputs: an output that fails is written again by the resumed run, to the same bytes.
   RunDriver run(model, d, check, start.progress.step, total_steps);
-  run.every_steps(static_cast<std::uint64_t>(scene.run.record_every), true, [&](const RunMoment& m) { forces.record(m); });
+  run.every_steps_and_last(static_cast<std::uint64_t>(scene.run.record_every),
+                           [&](const RunMoment& m) { forces.record(m); });
   run.at_travel([&] { return snapshots.next_tip(); }, [&](const RunMoment& m) { snapshots.on_travel(m); });
   run.at_travel([&] { return frames.next_tip(); }, [&](const RunMoment& m) { frames.on_travel(m); });
   run.every_seconds(30.0, [&](const RunMoment&) { forces.save(); });  // what is measured kept on disk
-  const auto checkpoint_due = [&](const RunMoment& m) { checkpointer.on_due(m); };
-  run.every_steps(static_cast<std::uint64_t>(std::max(0, scene.run.checkpoint_every)), false, checkpoint_due);
-  run.every_seconds(60.0 * scene.run.checkpoint_minutes, checkpoint_due);
+  RunDriver::Clock checkpoint_clock{};
+  const auto checkpoint_due = [&](const RunMoment& m) {
+    if (checkpointer.on_due(m)) run.restart(checkpoint_clock);  // (any checkpoint restarts the clock's count)
+  };
+  run.every_steps(static_cast<std::uint64_t>(std::max(0, scene.run.checkpoint_every)), checkpoint_due);
+  checkpoint_clock = run.every_seconds(60.0 * scene.run.checkpoint_minutes, checkpoint_due);
   run.when_an_event_fails([&](const RunMoment& m, const std::exception& e) {
     throw checkpointer.stopped_by(e, m.step, m.total, !snapshots.drawing_unsaved());
   });

@@ -46,25 +46,56 @@ Stats window_stats(const std::vector<ForceRow>& rows, double from, double to, Ge
   return s;
 }
 
-// The summary's fields that a finished pass is read back by, each named once, for writing and
-// for reading (`visit(key, field, optional)`; an optional field is absent from a pass without
-// snapshots and reads as -1).
-template <class Result, class Visit>
-void each_result_field(Result& r, Visit&& visit) {
-  visit("particles", r.particles, false);
-  visit("dt", r.dt, false);
-  visit("steps", r.steps, false);
-  visit("stable_samples", r.stable_samples, false);
-  visit("draft_mean", r.draft_mean, false);
-  visit("draft_std", r.draft_std, false);
-  visit("vertical_mean", r.vertical_mean, false);
-  visit("lateral_mean", r.lateral_mean, false);
-  visit("bonds_broken", r.bonds_broken, false);
-  visit("disturbed_area_front_cm2", r.disturbed.front_speed, true);
-  visit("disturbed_area_front_displacement_cm2", r.disturbed.front_displacement, true);
-  visit("disturbed_area_side_cm2", r.disturbed.side_speed, true);
-  visit("disturbed_area_side_displacement_cm2", r.disturbed.side_displacement, true);
-  visit("wall_seconds", r.wall_seconds, false);
+// What summary.json says beside the pass's result: the scene's, the snapshots' and the
+// process's (written, not read back).
+struct SummaryNotes {
+  std::string scene, tool;
+  double depth = 0, speed = 0, kn = 0;
+  nlohmann::ordered_json stable_window, disturbed_at_tip, snapshots, seconds_by_stage, seconds_in_list_builds,
+      state_checks;
+  std::uint64_t list_builds = 0;
+  double fastest_particle_at_end = 0;
+  int threads = 0;
+};
+
+// How a key is written and read: read back (a missing one makes the summary damaged), read
+// back if present (written only for a pass with snapshots; -1 when absent), or written only.
+enum class Key { read, read_if_snapshots, written, written_if_snapshots };
+
+// Every key of summary.json, in the file's order, each named once for writing and for reading.
+template <class Result, class Notes, class Visit>
+void each_summary_key(Result& r, Notes& n, Visit&& visit) {
+  visit("scene", n.scene, Key::written);
+  visit("tool", n.tool, Key::written);
+  visit("depth", n.depth, Key::written);
+  visit("speed", n.speed, Key::written);
+  visit("kn", n.kn, Key::written);
+  visit("particles", r.particles, Key::read);
+  visit("dt", r.dt, Key::read);
+  visit("steps", r.steps, Key::read);
+  visit("stable_window", n.stable_window, Key::written);
+  visit("stable_samples", r.stable_samples, Key::read);
+  visit("draft_mean", r.draft_mean, Key::read);
+  visit("draft_std", r.draft_std, Key::read);
+  visit("vertical_mean", r.vertical_mean, Key::read);
+  visit("lateral_mean", r.lateral_mean, Key::read);
+  visit("disturbed_area_front_cm2", r.disturbed.front_speed, Key::read_if_snapshots);
+  visit("disturbed_area_front_displacement_cm2", r.disturbed.front_displacement, Key::read_if_snapshots);
+  visit("disturbed_area_side_cm2", r.disturbed.side_speed, Key::read_if_snapshots);
+  visit("disturbed_area_side_displacement_cm2", r.disturbed.side_displacement, Key::read_if_snapshots);
+  visit("disturbed_at_tip", n.disturbed_at_tip, Key::written_if_snapshots);
+  visit("snapshots", n.snapshots, Key::written);
+  visit("bonds_broken", r.bonds_broken, Key::read);
+  visit("list_builds", n.list_builds, Key::written);
+  visit("fastest_particle_at_end", n.fastest_particle_at_end, Key::written);
+  visit("bed_cached", r.bed_cached, Key::written);
+  visit("threads", n.threads, Key::written);
+  visit("wall_seconds", r.wall_seconds, Key::read);
+  // Where the pass's time went and what its state's checks found: this process's share, if
+  // resumed (the events' time, `output_on_the_way`, includes the checks).
+  visit("seconds_by_stage", n.seconds_by_stage, Key::written);
+  visit("seconds_in_list_builds", n.seconds_in_list_builds, Key::written);
+  visit("state_checks", n.state_checks, Key::written);
 }
 
 void draw_force_plot(const Scene& scene, const std::vector<ForceRow>& rows, double draft_mean, const std::string& file) {
@@ -112,15 +143,14 @@ nlohmann::ordered_json snapshot_records(const std::string& out, DisturbedAreas* 
   return snapshots;
 }
 
-// Where the pass's time went (this process's share, if resumed), and what its state's checks
-// found: the keys that depend on the clock and the process.
-void add_process_keys(nlohmann::ordered_json& j, const PassTally& tally) {
+// The keys that depend on the clock and the process.
+void note_process(SummaryNotes& n, const PassTally& tally) {
   const StageTimes& t = tally.stage_times;
-  j["threads"] = omp_get_max_threads();
-  j["seconds_by_stage"] = {{"neighbors", t.neighbors}, {"pack", t.pack},   {"pairs", t.pairs},
-                           {"walls", t.walls},         {"tools", t.tools}, {"advance", t.advance},
-                           {"output_on_the_way", tally.output_seconds}};
-  j["seconds_in_list_builds"] = {
+  n.threads = omp_get_max_threads();
+  n.seconds_by_stage = {{"neighbors", t.neighbors}, {"pack", t.pack},   {"pairs", t.pairs},
+                        {"walls", t.walls},         {"tools", t.tools}, {"advance", t.advance},
+                        {"output_on_the_way", tally.output_seconds}};
+  n.seconds_in_list_builds = {
       {"reorder", t.reorder},
       {"candidates", t.candidates},
       {"incidence", t.incidence},
@@ -129,11 +159,11 @@ void add_process_keys(nlohmann::ordered_json& j, const PassTally& tally) {
       {"builds", t.rebuilds},
       {"partial_builds", t.partial_rebuilds},
       {"rows_searched_share", t.rows ? static_cast<double>(t.rows_searched) / static_cast<double>(t.rows) : 0.0}};
-  if (tally.checks)
-    j["state_checks"] = {{"checks", tally.checks->checks()},
-                         {"last_sound_step", tally.checks->last_sound_step()},
-                         {"fastest_particle", tally.checks->fastest_speed()},
-                         {"fastest_at_step", tally.checks->fastest_at_step()}};
+  if (const RunStateCheck* c = tally.state_check)
+    n.state_checks = {{"checks", c->checks()},
+                      {"last_sound_step", c->last_sound_step()},
+                      {"fastest_particle", c->fastest_speed()},
+                      {"fastest_at_step", c->fastest_at_step()}};
 }
 
 }  // namespace
@@ -158,24 +188,24 @@ PassResult finish_pass(const Scene& scene, const std::string& out, const Data& d
   const nlohmann::ordered_json snapshots = snapshot_records(out, &result.disturbed);
   result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - tally.started).count();
 
+  SummaryNotes notes;
+  notes.scene = scene.file;
+  notes.tool = scene.tool.kind;
+  notes.depth = scene.tool.depth;
+  notes.speed = scene.tool.speed;
+  notes.kn = scene.bed.material.kn;
+  notes.stable_window = {from, to};
+  notes.snapshots = snapshots;
+  if (!snapshots.empty()) notes.disturbed_at_tip = snapshots[0]["tip"];
+  notes.list_builds = d.list_builds;
+  for (const Vec3& v : d.particles.velocity) notes.fastest_particle_at_end = std::max(notes.fastest_particle_at_end, v.norm());
+  note_process(notes, tally);
   nlohmann::ordered_json j;
-  j["scene"] = scene.file;
-  j["tool"] = scene.tool.kind;
-  j["depth"] = scene.tool.depth;
-  j["speed"] = scene.tool.speed;
-  j["kn"] = scene.bed.material.kn;
-  j["stable_window"] = {from, to};
-  each_result_field(result, [&](const char* key, const auto& field, bool optional) {
-    if (!optional || !snapshots.empty()) j[key] = field;
+  each_summary_key(result, notes, [&](const char* key, const auto& field, Key how) {
+    const bool with_snapshots = how == Key::read_if_snapshots || how == Key::written_if_snapshots;
+    if (with_snapshots && snapshots.empty()) return;
+    j[key] = field;
   });
-  if (!snapshots.empty()) j["disturbed_at_tip"] = snapshots[0]["tip"];
-  j["snapshots"] = snapshots;
-  j["list_builds"] = d.list_builds;
-  double fastest = 0.0;
-  for (const Vec3& v : d.particles.velocity) fastest = std::max(fastest, v.norm());
-  j["fastest_particle_at_end"] = fastest;
-  j["bed_cached"] = tally.bed_cached;
-  add_process_keys(j, tally);
   write_file_atomically((fs::path(out) / "summary.json").string(), j.dump(2) + "\n");
   result.rows = std::move(rows);
   return result;
@@ -189,9 +219,13 @@ PassResult read_pass(const std::string& out) {
   PassResult r;
   try {
     const nlohmann::json j = nlohmann::json::parse(js);
-    each_result_field(r, [&](const char* key, auto& field, bool optional) {
+    SummaryNotes unread;
+    each_summary_key(r, unread, [&](const char* key, auto& field, Key how) {
       using Field = std::decay_t<decltype(field)>;
-      field = optional ? j.value(key, Field(-1)) : j.at(key).get<Field>();
+      if constexpr (std::is_arithmetic_v<Field>) {
+        if (how == Key::read) field = j.at(key).get<Field>();
+        if (how == Key::read_if_snapshots) field = j.value(key, Field(-1));
+      }
     });
   } catch (const std::exception& e) {
     throw std::runtime_error(summary_path + ": damaged (" + e.what() + ")");

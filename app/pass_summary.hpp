@@ -20,7 +20,7 @@ struct PassTally {
   bool bed_cached = false;
   StageTimes stage_times;
   double output_seconds = 0;  // spent on the events on the way (files, the state's checks)
-  const RunStateCheck* checks = nullptr;
+  const RunStateCheck* state_check = nullptr;
   std::chrono::steady_clock::time_point started;
 };
 

@@ -8,13 +8,20 @@ namespace soilbin {
 RunDriver::RunDriver(const Model& model, Data& data, RunStateCheck& check, std::uint64_t first_step, std::uint64_t last_step)
     : model_(model), data_(data), check_(check), first_(first_step), last_(last_step) {}
 
-void RunDriver::every_steps(std::uint64_t n, bool and_last, Handler handler) {
-  subscriptions_.push_back({Trigger::steps, n, and_last, 0.0, 0.0, {}, std::move(handler)});
+void RunDriver::every_steps(std::uint64_t n, Handler handler) {
+  subscriptions_.push_back({Trigger::steps, n, false, 0.0, 0.0, {}, std::move(handler)});
 }
 
-void RunDriver::every_seconds(double seconds, Handler handler) {
-  subscriptions_.push_back({Trigger::seconds, 0, false, seconds, omp_get_wtime(), {}, std::move(handler)});
+void RunDriver::every_steps_and_last(std::uint64_t n, Handler handler) {
+  subscriptions_.push_back({Trigger::steps, n, true, 0.0, 0.0, {}, std::move(handler)});
 }
+
+RunDriver::Clock RunDriver::every_seconds(double seconds, Handler handler) {
+  subscriptions_.push_back({Trigger::seconds, 0, false, seconds, omp_get_wtime(), {}, std::move(handler)});
+  return subscriptions_.size() - 1;
+}
+
+void RunDriver::restart(Clock clock) { subscriptions_.at(clock).last_raised = omp_get_wtime(); }
 
 void RunDriver::at_travel(std::function<double()> next_tip, Handler handler) {
   subscriptions_.push_back({Trigger::travel, 0, false, 0.0, 0.0, std::move(next_tip), std::move(handler)});
@@ -38,7 +45,8 @@ RunMoment RunDriver::moment(std::uint64_t step, bool resumed) const {
 
 void RunDriver::raise(const RunMoment& m, bool travel_only) {
   const double now = omp_get_wtime();
-  for (Subscription& sub : subscriptions_) {
+  for (std::size_t n = 0; n < subscriptions_.size(); ++n) {  // (by index: a handler may restart a clock)
+    Subscription& sub = subscriptions_[n];
     bool due = false;
     switch (sub.trigger) {
       case Trigger::steps:

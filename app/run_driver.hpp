@@ -28,11 +28,17 @@ class RunDriver {
   // its state checked by `check`. The tool whose travel the events follow is the model's first.
   RunDriver(const Model& model, Data& data, RunStateCheck& check, std::uint64_t first_step, std::uint64_t last_step);
 
-  // Events, raised after each step once its state is checked, in the order they were asked for.
-  void every_steps(std::uint64_t n, bool and_last, Handler handler);  // steps that are multiples of n
-  void every_seconds(double seconds, Handler handler);                // wall time since it was last raised
+  // Events, raised after each step once its state is checked, in the order they were asked for
+  // (n = 0 or seconds <= 0: never).
+  void every_steps(std::uint64_t n, Handler handler);           // the steps that are multiples of n
+  void every_steps_and_last(std::uint64_t n, Handler handler);  // those and the run's last step
+  // When `seconds` of wall time have passed since the clock was last raised or restarted.
+  using Clock = std::size_t;
+  Clock every_seconds(double seconds, Handler handler);
+  void restart(Clock clock);
   // When the tool's travel reaches `next_tip()` (asked before each step's events). A resumed
-  // run raises these first at the step it resumes from: they are what an interrupted write left.
+  // run raises these first, unchecked, at the step it resumes from (the state is the
+  // checkpoint's): they are what an interrupted write left.
   void at_travel(std::function<double()> next_tip, Handler handler);
   // When an event's handler throws: `handler` may throw what the run should stop with instead.
   void when_an_event_fails(std::function<void(const RunMoment&, const std::exception&)> handler);

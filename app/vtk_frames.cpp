@@ -27,6 +27,7 @@ VtkFrames::VtkFrames(const Scene& scene, const PreparedTool& tool, const Data& d
   tool_frames_ = frames_so_far("tool.pvd");
 }
 
+// (1e300, not infinity, for "never": the value goes into the checkpoint, as it always has.)
 double VtkFrames::first_tip(const Scene& scene, double tip0) { return scene.run.vtk_every > 0 ? tip0 : 1e300; }
 
 void VtkFrames::on_travel(const RunMoment& m) {

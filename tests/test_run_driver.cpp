@@ -42,8 +42,8 @@ TEST(RunDriver, EventsComeWhenDueInTheOrderAskedFor) {
   RunDriver run(rig.model, rig.data, check, 0, 10);
   std::vector<std::string> log;
   auto note = [&](const char* what) { return [&log, what](const RunMoment& m) { log.push_back(what + std::to_string(m.step)); }; };
-  run.every_steps(3, true, note("threes@"));
-  run.every_steps(4, false, note("fours@"));
+  run.every_steps_and_last(3, note("threes@"));
+  run.every_steps(4, note("fours@"));
   double next = 0.0045;  // reached at step 5 (travel 0.005)
   run.at_travel([&] { return next; }, [&](const RunMoment& m) {
     log.push_back("travel@" + std::to_string(m.step));
@@ -67,7 +67,7 @@ TEST(RunDriver, AResumedRunRaisesOnlyTheTravelEventsItsStepLeft) {
   RunStateCheck check(rig.scene);
   RunDriver run(rig.model, rig.data, check, 5, 8);
   std::vector<std::string> log;
-  run.every_steps(1, true, [&](const RunMoment& m) { log.push_back("step@" + std::to_string(m.step)); });
+  run.every_steps_and_last(1, [&](const RunMoment& m) { log.push_back("step@" + std::to_string(m.step)); });
   bool due = true;  // (a frame whose write failed before the checkpoint)
   run.at_travel([&] { return due ? 0.0 : 1e9; }, [&](const RunMoment& m) {
     log.push_back(std::string(m.resumed ? "resumed-" : "") + "travel@" + std::to_string(m.step));
@@ -82,7 +82,7 @@ TEST(RunDriver, AFailingEventStopsTheRunThroughTheHook) {
   Rig rig;
   RunStateCheck check(rig.scene);
   RunDriver run(rig.model, rig.data, check, 0, 10);
-  run.every_steps(2, false, [](const RunMoment& m) {
+  run.every_steps(2, [](const RunMoment& m) {
     if (m.step == 4) throw std::runtime_error("disk full");
   });
   std::uint64_t failed_at = 0;
