@@ -57,6 +57,17 @@ void read_bed(Table& top, Scene& s, const std::string& path) {
   s.bed.settle_ratio = making.number("settle_ratio", s.bed.settle_ratio, 1e-9, 1.0, {"", "settle under gravity until the solve ratio is below this"});
   s.bed.max_settle_steps = static_cast<std::uint64_t>(making.integer("max_settle_steps", s.bed.max_settle_steps, 1, 100000000, {"", "step budget of each settling phase"}));
   s.bed.check_every = static_cast<std::uint64_t>(making.integer("check_every", s.bed.check_every, 1, 1000000, {"", "steps between convergence checks"}));
+  const std::string method = making.text("method", "expansion",
+      {"", "expansion: a fill at reduced radius grown under a lid; deposition: the particles at their size dropped under gravity from a loose column (start_fraction its solid fraction)"},
+      "expansion, deposition");
+  if (method != "expansion" && method != "deposition")
+    Table::fail(*making.raw("method"), "key 'bed.making.method' = \"" + method + "\" is not a way of making a bed",
+                "\"expansion\" or \"deposition\"");
+  s.bed.method = method == "deposition" ? BedMethod::deposition : BedMethod::expansion;
+  s.bed.deposition_friction = making.number("deposition_friction", s.bed.deposition_friction, -1.0, 10.0,
+      {"", "deposition: the particles' friction while they fall (less packs denser; -1: the particles' friction)"});
+  s.bed.deposition_margin = making.number("deposition_margin", s.bed.deposition_margin, 0.0, 1.0,
+      {"", "deposition: the share of particles drawn beyond the count, trimmed off the top so the bed reaches its height"});
   making.finish();
   bed.finish();
 }

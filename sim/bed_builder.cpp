@@ -66,9 +66,11 @@ void random_fill(const BedSpec& spec, const std::vector<double>& radii, std::mt1
   for (std::size_t k = 0; k < placed.size(); ++k) out.position[k] = out.start[k] = placed[k];
 }
 
-// Steps until the solve ratio drops below `target` or the budget is spent; returns the ratio.
+// Steps until the solve ratio drops below `target` (and, if given, no particle moves faster
+// than `speed_limit`) or the budget is spent; returns the ratio.
 double settle(const Model& model, Data& d, double target, std::uint64_t budget, std::uint64_t check_every,
-              const std::string& phase, const BedProgress& progress, std::uint64_t& steps, bool& converged) {
+              const std::string& phase, const BedProgress& progress, std::uint64_t& steps, bool& converged,
+              double speed_limit = 0.0) {
   double ratio = 1.0;
   converged = false;
   for (std::uint64_t s = 1; s <= budget; ++s) {
@@ -77,6 +79,12 @@ double settle(const Model& model, Data& d, double target, std::uint64_t budget, 
     if (s % check_every == 0 || s == budget) {
       ratio = solve_ratio(d);
       converged = ratio < target;
+      if (converged && speed_limit > 0.0)
+        for (const Vec3& v : d.particles.velocity)
+          if (v.squaredNorm() > speed_limit * speed_limit) {
+            converged = false;
+            break;
+          }
       if (progress) progress(phase, s, budget, ratio, converged || s == budget);
       if (converged) break;
     }
@@ -123,6 +131,8 @@ std::string bed_cache_text(const BedSpec& s, const Model& m) {
     // (Beds of mixed sizes made before radii followed the reordering gave a particle another's
     // radius; equal sizes were never touched, and their keys stay.)
     << (s.diameter_spread > 0.0 ? "radii_by_id=1\n" : "");
+  if (s.method == BedMethod::deposition)  // (expansion beds keep the keys they had)
+    o << "method=deposition," << s.deposition_friction << "," << s.deposition_margin << "\n";
   for (const Wall& w : m.walls)
     o << "wall=" << w.name << "," << w.normal.x() << "," << w.normal.y() << "," << w.normal.z() << ","
       << w.offset << "," << w.kn << "," << w.ks << "," << w.friction << "," << w.enabled << "\n";
@@ -150,7 +160,7 @@ struct DrawnParticles {
   double start_scale = 1.0;
 };
 
-DrawnParticles draw_particles(const BedSpec& spec, std::mt19937_64& rng) {
+DrawnParticles draw_particles(const BedSpec& spec, std::mt19937_64& rng, double extra) {
   const double L = spec.bin.length, W = spec.bin.width, H = spec.height;
   const double volume = L * W * H;
   const double mean_r = 0.5 * spec.diameter;
@@ -164,6 +174,7 @@ DrawnParticles draw_particles(const BedSpec& spec, std::mt19937_64& rng) {
                                (1.0 + spec.diameter_spread * spec.diameter_spread);  // E[(1+s u)^3], u in [-1,1]
     n = static_cast<std::size_t>(std::llround((1.0 - spec.porosity) * volume / mean_volume));
   }
+  if (extra > 0.0) n = static_cast<std::size_t>(std::llround(static_cast<double>(n) * (1.0 + extra)));
   DrawnParticles drawn;
   drawn.radii.resize(n);
   double solid = 0.0;
@@ -171,7 +182,7 @@ DrawnParticles draw_particles(const BedSpec& spec, std::mt19937_64& rng) {
     r = mean_r * (1.0 + spec.diameter_spread * (2.0 * uniform01(rng) - 1.0));
     solid += sphere_volume(r);
   }
-  const double fraction = solid / volume;
+  const double fraction = solid / volume / (1.0 + extra);  // (the margin is trimmed off: not in the bed)
   if (fraction > 0.70)
     throw std::invalid_argument("bed: " + std::to_string(n) + " particles would fill " +
                                 std::to_string(fraction) + " of the bed's volume; random packings stop near 0.64");
@@ -207,36 +218,83 @@ double expand_under_lid(const BedSpec& spec, const Model& model, const DrawnPart
   return expand.dt;
 }
 
-}  // namespace
-
-BedReport build_bed(const BedSpec& spec, Model& model, Data& d, const BedProgress& progress) {
-  std::mt19937_64 rng(spec.seed);
-  const DrawnParticles drawn = draw_particles(spec, rng);
-  const std::size_t n = drawn.radii.size();
+// The particles at their drawn radii, the material's, not yet placed.
+void add_drawn(const BedSpec& spec, const DrawnParticles& drawn, Data& d) {
   d = Data{};
+  for (double r : drawn.radii) d.particles.add(Vec3::Zero(), r, spec.material.density, spec.material.kn, spec.material.ks, 0.0);
+}
+
+// Expansion, phases 1 and 2: the fill at reduced radius grown under the lid, then the lid off,
+// real friction, gravity on, settled.
+void make_by_expansion(const BedSpec& spec, Model& model, Data& d, std::mt19937_64& rng, const BedProgress& progress,
+                       BedReport& report, bool& converged) {
+  const DrawnParticles drawn = draw_particles(spec, rng, 0.0);
+  add_drawn(spec, drawn, d);
   Particles& p = d.particles;
-  for (std::size_t k = 0; k < n; ++k)
-    p.add(Vec3::Zero(), drawn.radii[k], spec.material.density, spec.material.kn, spec.material.ks, 0.0);
   std::vector<double> small(drawn.radii);
   for (double& r : small) r *= drawn.start_scale;
   random_fill(spec, small, rng, p);
   p.radius = small;
-
-  BedReport report;
-  bool converged = false;
   report.dt = expand_under_lid(spec, model, drawn, d, progress, report, converged);
-
-  // Phase 2: lid off, real friction, gravity on.
-  for (std::size_t k = 0; k < n; ++k) p.friction[k] = spec.material.friction;
+  for (std::size_t k = 0; k < p.size(); ++k) p.friction[k] = spec.material.friction;
   model.dt = report.dt;
   d.lists_stale = true;
   report.final_ratio = settle(model, d, spec.settle_ratio, spec.max_settle_steps, spec.check_every, "settle",
                               progress, report.steps, converged);
+}
+
+// Deposition: the particles (the margin's more) at their size, filled at start_fraction into a
+// column over the whole bin, dropped under gravity with the deposition friction until at rest,
+// then given the material's friction and settled again if that differs.
+void make_by_deposition(const BedSpec& spec, Model& model, Data& d, std::mt19937_64& rng, const BedProgress& progress,
+                        BedReport& report, bool& converged) {
+  const DrawnParticles drawn = draw_particles(spec, rng, spec.deposition_margin);
+  add_drawn(spec, drawn, d);
+  double solid = 0.0;
+  for (double r : drawn.radii) solid += sphere_volume(r);
+  BedSpec column = spec;
+  column.height = std::max(spec.height, solid / (spec.bin.length * spec.bin.width * spec.start_fraction));
+  random_fill(column, drawn.radii, rng, d.particles);
+  Particles& p = d.particles;
+  const double falling = spec.deposition_friction >= 0.0 ? spec.deposition_friction : spec.material.friction;
+  for (std::size_t k = 0; k < p.size(); ++k) p.friction[k] = falling;
+  choose_time_step(model, d, spec.dt_factor, 0.0);
+  report.dt = model.dt;
+  // (The solve ratio is a mean: a few spheres still falling onto a bed at rest hardly move it,
+  // so the fall ends only once none moves faster than 5 % of sqrt(g d).)
+  const double at_rest = 0.05 * std::sqrt(model.gravity.norm() * spec.diameter);
+  report.final_ratio = settle(model, d, spec.settle_ratio, spec.max_settle_steps, spec.check_every, "deposit",
+                              progress, report.steps, converged, at_rest);
+  if (falling != spec.material.friction) {
+    for (std::size_t k = 0; k < p.size(); ++k) p.friction[k] = spec.material.friction;
+    report.final_ratio = settle(model, d, spec.settle_ratio, spec.max_settle_steps, spec.check_every, "settle",
+                                progress, report.steps, converged);
+  }
+}
+
+}  // namespace
+
+BedReport build_bed(const BedSpec& spec, Model& model, Data& d, const BedProgress& progress) {
+  std::mt19937_64 rng(spec.seed);
+  BedReport report;
+  bool converged = false;
+  if (spec.method == BedMethod::deposition)
+    make_by_deposition(spec, model, d, rng, progress, report, converged);
+  else
+    make_by_expansion(spec, model, d, rng, progress, report, converged);
+  Particles& p = d.particles;
 
   // Phase 3: trim whatever sits above the bed height, settle again if anything went.
   std::vector<unsigned char> doomed(p.size(), 0);
   for (std::size_t k = 0; k < p.size(); ++k) doomed[k] = p.position[k].z() > spec.height;
   report.trimmed = static_cast<std::size_t>(std::count(doomed.begin(), doomed.end(), 1));
+  if (spec.method == BedMethod::deposition && report.trimmed == 0) {
+    char top[32];
+    std::snprintf(top, sizeof top, "%.4f", top_of_bed(d));
+    throw std::runtime_error("bed: the deposited particles reach only " + std::string(top) + " m, not the bed height " +
+                             std::to_string(spec.height) + " m: they pack denser than the bed's porosity or count allows; raise "
+                             "[bed.making] deposition_margin");
+  }
   if (report.trimmed > 0) {
     remove_particles(d, doomed);
     report.final_ratio = settle(model, d, spec.settle_ratio, spec.max_settle_steps, spec.check_every, "resettle",

@@ -1,7 +1,9 @@
 #pragma once
 // Bed generation (docs/physics.md): random sequential fill at reduced radius,
 // frictionless radius expansion under a lid, settling under gravity with the real
-// friction, trimming to the bed height, settling again, and bond installation.
+// friction, trimming to the bed height, settling again, and bond installation. Or, by
+// deposition: the particles at their size filled loosely into a tall column and dropped
+// under gravity, then trimmed, settled and bonded the same way.
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -17,6 +19,8 @@ struct BinSpec {
   double wall_height = 0.8;  // m; only recorded, walls are infinite planes
   Wall wall_material;        // stiffness and friction of the bin's walls and floor
 };
+
+enum class BedMethod { expansion, deposition };
 
 struct BedSpec {
   BinSpec bin;
@@ -38,6 +42,12 @@ struct BedSpec {
   std::uint64_t max_settle_steps = 40000;
   std::uint64_t check_every = 100;
   double dt_factor = 0.2;
+  BedMethod method = BedMethod::expansion;
+  // Deposition only: the particles' friction while they fall (< 0: the material's; less packs
+  // denser), and the share of particles drawn beyond the count, trimmed off the top so that the
+  // bed reaches its height whatever the packing.
+  double deposition_friction = -1.0;
+  double deposition_margin = 0.08;
 };
 
 struct BedReport {

@@ -1,6 +1,8 @@
 // The bed builder: a random, settled, bonded bed whose floor carries its weight.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "tests/small_bed.hpp"
 
 using namespace soilbin;
@@ -57,4 +59,58 @@ TEST(Bed, EverySphereOfAMixedBedKeepsTheMassOfItsOwnRadius) {
     largest = std::max(largest, p.radius[k]);
   }
   EXPECT_GT(largest / smallest, 1.15) << "a bed of mixed sizes";
+}
+
+// Deposition: the particles at their size dropped from a loose column. The friction they fall
+// with sets the packing (frictionless spheres pour densest), every sphere ends inside the bin
+// and below the bed height, the bed reaches that height; and a count that frictionless spheres
+// pack into less than the bed's height (porosity 0.5 asked, 0.41 poured) with no margin is
+// refused rather than giving a short bed.
+TEST(Bed, DepositionPacksDenserWithLessFrictionAndFillsTheBin) {
+  auto deposit = [](double friction, double margin, double porosity = 0.40) {
+    BedSpec spec = small_bed_spec();
+    spec.porosity = porosity;
+    spec.method = BedMethod::deposition;
+    spec.deposition_friction = friction;
+    spec.deposition_margin = margin;
+    Model model = bed_model(spec);
+    Data d;
+    const BedReport r = build_bed(spec, model, d);
+    for (std::size_t k = 0; k < d.particles.size(); ++k) {
+      const Vec3& x = d.particles.position[k];
+      EXPECT_LE(x.z(), spec.height);
+      EXPECT_GE(x.z(), 0.0);
+      EXPECT_LE(std::abs(x.y()), 0.5 * spec.bin.width);
+      EXPECT_GE(x.x(), 0.0);
+      EXPECT_LE(x.x(), spec.bin.length);
+    }
+    EXPECT_GT(r.trimmed, 0u);
+    EXPECT_GT(r.top, spec.height - 2.0 * spec.diameter);  // (the top sphere's centre, a radius or so below)
+    return r;
+  };
+  const BedReport smooth = deposit(0.0, 0.10), rough = deposit(0.5, 0.30);
+  EXPECT_LT(smooth.porosity + 0.03, rough.porosity) << smooth.porosity << " " << rough.porosity;
+  std::printf("deposited in the small bin: porosity %.4f frictionless, %.4f at friction 0.5\n", smooth.porosity,
+              rough.porosity);
+  EXPECT_GT(smooth.porosity, 0.30);  // (no sphere packing is denser than 0.26; random ones stop near 0.36)
+  EXPECT_GT(smooth.bonds, smooth.particles);
+  try {
+    deposit(0.0, 0.0, 0.50);
+    ADD_FAILURE() << "a bed short of its height was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("deposition_margin"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Bed, TheWayABedIsMadeIsPartOfItsCacheKey) {
+  BedSpec spec = small_bed_spec();
+  const Model model = bed_model(spec);
+  const std::string expansion = bed_cache_text(spec, model);
+  spec.method = BedMethod::deposition;
+  const std::string deposition = bed_cache_text(spec, model);
+  EXPECT_NE(expansion, deposition);
+  spec.deposition_friction = 0.1;
+  EXPECT_NE(bed_cache_text(spec, model), deposition);
+  spec.method = BedMethod::expansion;  // (the deposition keys mean nothing to an expansion bed)
+  EXPECT_EQ(bed_cache_text(spec, model), expansion);
 }
