@@ -104,6 +104,9 @@ std::array<CLI::App*, 2> add_study_commands(CLI::App& app, soilbin::StudyOptions
     c->add_flag("--json", study.json, "with --dry-run: the estimate as JSON");
     c->add_flag("--overwrite", study.overwrite, "run finished cases again (the folder's earlier results are replaced)");
   }
+  study_cmd->add_flag("--partial", study.partial,
+                      "with --collect: while cases are missing, the tables of the finished ones (report-partial.md, "
+                      "study-partial.json; each draft over the seeds finished)");
   return {cal_cmd, study_cmd};
 }
 

@@ -342,7 +342,8 @@ void write_field_figures(std::ostringstream& md, const Study& s, const std::stri
 }  // namespace
 
 void write_study_report(const Study& s, const std::string& root, const std::vector<CalibrationRow>& cal, double chosen,
-                        const ReplicatedPass& at_chosen, const std::vector<ReplicatedPass>& replicated_points) {
+                        const ReplicatedPass& at_chosen, const std::vector<ReplicatedPass>& replicated_points,
+                        const PartialReport* partial) {
   std::vector<PassResult> points;  // each point's pass on the first seed: the figures and force plots
   for (const ReplicatedPass& r : replicated_points) points.push_back(r.passes.at(0));
   const Scene first = load_scene(s.points.empty() ? s.calibration_scene : s.points[0].scene);
@@ -361,6 +362,15 @@ void write_study_report(const Study& s, const std::string& root, const std::vect
        << "computed. The procedure (calibrate, predict, report, figures) is what it shows; the full-scale "
        << "results stand beside it (" << (s.full_scale_source.empty() ? std::string("source not given") : s.full_scale_source)
        << ").\n\n";
+  if (partial) {
+    std::string missing, left_out;
+    for (int c : partial->missing_cases) missing += (missing.empty() ? "" : ", ") + std::to_string(c);
+    for (const std::string& p : partial->points_left_out) left_out += (left_out.empty() ? "" : ", ") + p;
+    md << "**Partial: the study is not finished.** Cases " << missing << " are still to run (`soilbin study "
+       << s.file << " --list`); every draft below is over the seeds finished (its n says how many)"
+       << (left_out.empty() ? std::string(".") : "; left out for want of any finished pass: " + left_out + ".")
+       << " `soilbin study " << s.file << " --collect` writes report.md once every case is done.\n\n";
+  }
   md << "![the tools](fig1_tools.png)\n\n";
   if (!s.set.empty()) md << "Scene keys set for every pass of the study (`[set]`):\n\n```toml\n" << s.set << "```\n\n";
   write_table3(md, s, cal, chosen, at_chosen);
@@ -376,8 +386,10 @@ void write_study_report(const Study& s, const std::string& root, const std::vect
                       "they carry; the tool's contacts are drawn from the particle to the contact point.");
   write_field_figures(md, s, root, "Displacement fields", "displacement",
                       "Displacement of each particle since the start of the pass.");
-  write_file_atomically((fs::path(root) / "report.md").string(), md.str());
-  write_file_atomically((fs::path(root) / "study.json").string(), study_json(s, cal, chosen, at_chosen, replicated_points).dump(2) + "\n");
+  nlohmann::ordered_json j = study_json(s, cal, chosen, at_chosen, replicated_points);
+  if (partial) j["partial"] = {{"missing_cases", partial->missing_cases}, {"points_left_out", partial->points_left_out}};
+  write_file_atomically((fs::path(root) / (partial ? "report-partial.md" : "report.md")).string(), md.str());
+  write_file_atomically((fs::path(root) / (partial ? "study-partial.json" : "study.json")).string(), j.dump(2) + "\n");
 }
 
 }  // namespace soilbin

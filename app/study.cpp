@@ -360,6 +360,33 @@ int run_calibrate_command(const StudyOptions& o) {
   return 0;
 }
 
+namespace {
+
+// The tables of a study not finished, over the seeds finished: the points with no finished pass
+// are left out, and the report says which cases are missing.
+int write_partial_report(const Study& s, const StudyRun& run, const std::vector<CalibrationRow>& rows, double chosen,
+                         const ReplicatedPass& at_chosen, const std::vector<ReplicatedPass>& points) {
+  Study finished = s;
+  finished.points.clear();
+  std::vector<ReplicatedPass> finished_points;
+  PartialReport partial;
+  partial.missing_cases = run.missing();
+  for (std::size_t k = 0; k < s.points.size(); ++k) {
+    if (points[k].passes.empty()) {
+      partial.points_left_out.push_back(s.points[k].name);
+      continue;
+    }
+    finished.points.push_back(s.points[k]);
+    finished_points.push_back(points[k]);
+  }
+  write_study_report(finished, run.root(), rows, chosen, at_chosen, finished_points, &partial);
+  std::printf("study %s: partial, cases %s not finished; report in %s/report-partial.md\n", s.name.c_str(),
+              case_list(run.missing()).c_str(), run.root().c_str());
+  return 0;
+}
+
+}  // namespace
+
 int run_study_command(const StudyOptions& o) {
   const Study s = load_for(o);
   StudyRun run(s, o);
@@ -396,9 +423,12 @@ int run_study_command(const StudyOptions& o) {
   const ReplicatedPass at_chosen = run.at_chosen(c, chosen);
   const std::vector<ReplicatedPass> points = run.points(chosen);
   if (o.case_index >= 0) return 0;
-  if (!run.missing().empty())
+  if (!run.missing().empty()) {
+    if (o.partial && o.collect) return write_partial_report(s, run, c.rows, chosen, at_chosen, points);
     throw std::runtime_error("study " + s.file + ": cases " + case_list(run.missing()) +
-                             " are not finished; nothing written (soilbin study " + s.file + " --list)");
+                             " are not finished; nothing written (soilbin study " + s.file +
+                             " --list; --collect --partial writes the tables of the finished ones)");
+  }
   write_study_report(s, run.root(), c.rows, chosen, at_chosen, points);
   std::printf("study %s: chosen %s = %g; report in %s/report.md\n", s.name.c_str(), s.parameter.c_str(), chosen,
               run.root().c_str());

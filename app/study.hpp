@@ -20,6 +20,7 @@ struct StudyOptions {
   int threads = 0;
   int case_index = -1;    // run this case alone (a cluster array task, a session); -1: all not finished
   bool collect = false;   // do not run: read finished cases and write the tables
+  bool partial = false;   // with collect: the tables of what is finished, while cases are missing
   bool list = false;      // print the cases and their state, run nothing
   bool dry_run = false;   // print what the cases not finished would need, run nothing
   bool json = false;      // the dry run as JSON
@@ -59,8 +60,15 @@ void write_calibration_files(const Study& study, const std::string& root, const 
 // report.md and study.json with the paper's Table 3 and Table 4 side by side with ours, and the
 // figures (draft against travel for every point, their stable section, the calibration)
 // (report.cpp). `at_chosen` is the calibration tool at the chosen value over the seeds.
+// A report of a study not finished: the cases still missing and the points left out for want of
+// any finished pass. Its files are report-partial.md and study-partial.json.
+struct PartialReport {
+  std::vector<int> missing_cases;
+  std::vector<std::string> points_left_out;
+};
 void write_study_report(const Study& study, const std::string& root, const std::vector<CalibrationRow>& calibration,
-                        double chosen, const ReplicatedPass& at_chosen, const std::vector<ReplicatedPass>& points);
+                        double chosen, const ReplicatedPass& at_chosen, const std::vector<ReplicatedPass>& points,
+                        const PartialReport* partial = nullptr);
 
 int run_calibrate_command(const StudyOptions& options);
 int run_study_command(const StudyOptions& options);

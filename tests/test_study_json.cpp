@@ -289,3 +289,39 @@ TEST(StudyJson, SplitCasesGiveTheWholeRunsTables) {
   // The two seeds are different beds: a standard error above zero.
   EXPECT_GT(whole["table4"][0]["draft_se_N"].get<double>(), 0.0);
 }
+
+// A study with cases missing: plain --collect refuses and writes nothing; --collect --partial
+// writes report-partial.md and study-partial.json over the cases finished, naming the missing
+// cases and the points left out, and the points it keeps carry the numbers of their passes.
+TEST(StudyJson, APartialCollectTablesTheFinishedCasesAndNamesTheMissing) {
+  const fs::path root = fs::temp_directory_path() / "soilbin_study_partial";
+  fs::remove_all(root);
+  const std::string file = std::string(SOILBIN_SCENES) + "/paper/study-kn.toml";
+  const soilbin::Study s = soilbin::load_study(file);
+  for (int k = 0; k < 5; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "kn-%.6g", kKn[k]);
+    fake_pass(root / "calibration" / name, kCal[k], 50.0, -100.0, soilbin::study_scene(s, s.calibration_scene, kKn[k], -1));
+  }
+  ASSERT_GE(s.points.size(), 2u);
+  const soilbin::StudyPoint& kept = s.points[0];  // the others are not run
+  fake_pass(root / "points" / kept.name, kDrafts.at(kept.name), 80.0, -500.0, soilbin::study_scene(s, kept.scene, 1.1e4, -1));
+  const std::string base = std::string(SOILBIN_EXE) + " study " + file + " --collect --out " + root.string();
+  const int refused = std::system((base + " > " + (root / "refused.log").string() + " 2>&1").c_str());
+  EXPECT_TRUE(WIFEXITED(refused) && WEXITSTATUS(refused) != 0);
+  EXPECT_NE(slurp(root / "refused.log").find("--collect --partial"), std::string::npos) << slurp(root / "refused.log");
+  EXPECT_FALSE(fs::exists(root / "report.md"));
+  const int status = std::system((base + " --partial > " + (root / "partial.log").string() + " 2>&1").c_str());
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << slurp(root / "partial.log");
+  EXPECT_FALSE(fs::exists(root / "report.md")) << "a partial collect writes only the partial report";
+  const nlohmann::json j = nlohmann::json::parse(slurp(root / "study-partial.json"));
+  ASSERT_EQ(j["table4"].size(), 1u);
+  EXPECT_EQ(j["table4"][0]["point"], kept.name);
+  EXPECT_EQ(j["table4"][0]["draft_N"], kDrafts.at(kept.name));
+  EXPECT_EQ(j["partial"]["points_left_out"].size(), s.points.size() - 1);
+  EXPECT_EQ(j["partial"]["missing_cases"].size(), s.points.size() - 1);  // one case a point: one seed
+  const std::string md = slurp(root / "report-partial.md");
+  EXPECT_NE(md.find("**Partial: the study is not finished.**"), std::string::npos) << md;
+  for (std::size_t k = 1; k < s.points.size(); ++k) EXPECT_NE(md.find(s.points[k].name), std::string::npos);
+  fs::remove_all(root);
+}
