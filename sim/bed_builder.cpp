@@ -66,8 +66,21 @@ void random_fill(const BedSpec& spec, const std::vector<double>& radii, std::mt1
   for (std::size_t k = 0; k < placed.size(); ++k) out.position[k] = out.start[k] = placed[k];
 }
 
-// Steps until the solve ratio drops below `target` (and, if given, no particle moves faster
-// than `speed_limit`) or the budget is spent; returns the ratio.
+// Whether a sphere with no contact (in the air) moves faster than `limit`. (A sphere rolling on
+// the surface of a bed has contacts and may roll on: nothing damps a free roll.)
+bool any_falling(const Data& d, double limit) {
+  std::vector<unsigned char> touching(d.particles.size(), 0);
+  for (std::size_t k = 0; k < d.pairs.size(); ++k)
+    if (d.pairs.normal_force[k] > 0.0) touching[d.pairs.i[k]] = touching[d.pairs.j[k]] = 1;
+  for (std::size_t k = 0; k < d.wall_contacts.size(); ++k)
+    if (d.wall_contacts.normal_force[k] > 0.0) touching[d.wall_contacts.particle[k]] = 1;
+  for (std::size_t k = 0; k < d.particles.size(); ++k)
+    if (!touching[k] && d.particles.velocity[k].squaredNorm() > limit * limit) return true;
+  return false;
+}
+
+// Steps until the solve ratio drops below `target` (and, if given, no sphere in the air moves
+// faster than `speed_limit`) or the budget is spent; returns the ratio.
 double settle(const Model& model, Data& d, double target, std::uint64_t budget, std::uint64_t check_every,
               const std::string& phase, const BedProgress& progress, std::uint64_t& steps, bool& converged,
               double speed_limit = 0.0) {
@@ -79,12 +92,7 @@ double settle(const Model& model, Data& d, double target, std::uint64_t budget, 
     if (s % check_every == 0 || s == budget) {
       ratio = solve_ratio(d);
       converged = ratio < target;
-      if (converged && speed_limit > 0.0)
-        for (const Vec3& v : d.particles.velocity)
-          if (v.squaredNorm() > speed_limit * speed_limit) {
-            converged = false;
-            break;
-          }
+      if (converged && speed_limit > 0.0) converged = !any_falling(d, speed_limit);
       if (progress) progress(phase, s, budget, ratio, converged || s == budget);
       if (converged) break;
     }
@@ -132,7 +140,7 @@ std::string bed_cache_text(const BedSpec& s, const Model& m) {
     // radius; equal sizes were never touched, and their keys stay.)
     << (s.diameter_spread > 0.0 ? "radii_by_id=1\n" : "");
   if (s.method == BedMethod::deposition)  // (expansion beds keep the keys they had)
-    o << "method=deposition," << s.deposition_friction << "," << s.deposition_margin << "\n";
+    o << "method=deposition2," << s.deposition_friction << "," << s.deposition_margin << "\n";  // 2: at rest in the air
   for (const Wall& w : m.walls)
     o << "wall=" << w.name << "," << w.normal.x() << "," << w.normal.y() << "," << w.normal.z() << ","
       << w.offset << "," << w.kn << "," << w.ks << "," << w.friction << "," << w.enabled << "\n";
@@ -261,7 +269,7 @@ void make_by_deposition(const BedSpec& spec, Model& model, Data& d, std::mt19937
   choose_time_step(model, d, spec.dt_factor, 0.0);
   report.dt = model.dt;
   // (The solve ratio is a mean: a few spheres still falling onto a bed at rest hardly move it,
-  // so the fall ends only once none moves faster than 5 % of sqrt(g d).)
+  // so the fall ends only once none in the air moves faster than 5 % of sqrt(g d).)
   const double at_rest = 0.05 * std::sqrt(model.gravity.norm() * spec.diameter);
   report.final_ratio = settle(model, d, spec.settle_ratio, spec.max_settle_steps, spec.check_every, "deposit",
                               progress, report.steps, converged, at_rest);
