@@ -48,10 +48,12 @@ struct ToolContactsFound {
   ToolState contacts;
   std::vector<MeshContact> mesh;
   std::vector<Index> candidates;
+  std::vector<Index> in_box;  // the particles of this thread's range inside the tool's box
 };
 
 struct ToolScratch {
   std::vector<ToolContactsFound> threads;
+  std::vector<Index> in_box;      // every thread's, joined in particle order: shared out evenly
   std::vector<ToolState> spare;  // per tool: last step's lists, whose storage the next step reuses
 };
 

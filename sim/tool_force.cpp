@@ -58,10 +58,30 @@ void compute_tool_forces(const Model& model, Data& d) {
       ToolState& mine = found[static_cast<std::size_t>(id)].contacts;
       std::vector<MeshContact>& contacts = found[static_cast<std::size_t>(id)].mesh;
       std::vector<Index>& scratch = found[static_cast<std::size_t>(id)].candidates;
-      // Contiguous particle ranges per thread, joined in thread order: sorted by particle.
+      // The particles inside the tool's box, found over contiguous ranges and joined in thread
+      // order (so sorted by particle), then shared out evenly: the box holds a small region of
+      // the bed, which would otherwise fall to one thread's range.
+      std::vector<Index>& in_box = found[static_cast<std::size_t>(id)].in_box;
+      in_box.clear();
       for (std::size_t k = n * id / nt; k < n * (id + 1) / nt; ++k) {
         const Vec3& x = p.position[k];
-        if ((x.array() < lo.array()).any() || (x.array() > hi.array()).any()) continue;
+        if (!((x.array() < lo.array()).any() || (x.array() > hi.array()).any())) in_box.push_back(static_cast<Index>(k));
+      }
+#pragma omp barrier
+#pragma omp single
+      {
+        std::vector<Index>& all = d.scratch.tools.in_box;
+        all.clear();
+        for (int u = 0; u < nt; ++u) {
+          const std::vector<Index>& part = found[static_cast<std::size_t>(u)].in_box;
+          all.insert(all.end(), part.begin(), part.end());
+        }
+      }  // (an implicit barrier)
+      const std::vector<Index>& all = d.scratch.tools.in_box;
+      const std::size_t m = all.size();
+      for (std::size_t q = m * id / nt; q < m * (id + 1) / nt; ++q) {
+        const std::size_t k = all[q];
+        const Vec3& x = p.position[k];
         const double r = p.radius[k];
         sphere_mesh_contacts(geo.topology, geo.index, x - origin, r, contacts, scratch);
         for (const MeshContact& c : contacts) {
