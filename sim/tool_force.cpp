@@ -27,6 +27,70 @@ Vec3 previous_shear(const ToolState& old, Index particle, std::uint32_t key) {
   return Vec3::Zero();
 }
 
+// One contact of particle k with the tool: its law, its shear carried over, its force.
+void tool_contact(const Model& model, const ToolModel& tool, const Particles& p, const ToolState& old, std::size_t k,
+                  const MeshContact& c, const Vec3& origin, ToolState& mine) {
+  const double r = p.radius[k];
+  const Vec3 n_to_tool = -c.normal;
+  const double overlap = r - c.distance;
+  const double arm = r - 0.5 * overlap;
+  const Vec3 v_rel = tool.velocity - (p.velocity[k] + p.spin[k].cross(arm * n_to_tool));
+  const LinearContact law = make_linear_contact(
+      in_series(p.kn[k], tool.kn), in_series(p.ks[k], tool.ks), std::min(p.friction[k], tool.friction), p.inv_mass[k],
+      shear_dashpot_inverse_mass(model.damping.shear_mass_with_rotation, p.inv_mass[k], r * r * p.inv_inertia[k]),
+      model.damping.viscous, model.damping.shear_dashpot_while_sliding);
+  Vec3 shear = previous_shear(old, static_cast<Index>(k), c.key());
+  double fn = 0.0;
+  const Vec3 f = linear_contact_force(law, n_to_tool, overlap, v_rel, model.dt, shear, fn);
+  PairResult res;
+  res.force_on_i = f.cast<float>();
+  res.torque_on_i = (arm * n_to_tool.cross(f)).cast<float>();
+  mine.particle.push_back(static_cast<Index>(k));
+  mine.key.push_back(c.key());
+  mine.shear.push_back(shear);
+  mine.point.push_back(c.point + origin);
+  mine.normal_force.push_back(fn);
+  mine.result.push_back(res);
+}
+
+// The tool's contacts this step, each thread's into its own list (sorted by particle, and the
+// lists in thread order too). The particles inside the tool's box [lo, hi] are found over
+// contiguous ranges and joined in thread order, then shared out evenly: the box holds a small
+// region of the bed, which would otherwise fall to one thread's range.
+void find_tool_contacts(const Model& model, const ToolModel& tool, Data& d, const ToolState& old, const Vec3& origin,
+                        const Vec3& lo, const Vec3& hi, int threads) {
+  const Particles& p = d.particles;
+  const ToolGeometry& geo = *tool.geometry;
+  std::vector<ToolContactsFound>& found = d.scratch.tools.threads;
+  if (found.size() < static_cast<std::size_t>(threads)) found.resize(static_cast<std::size_t>(threads));
+  for (int u = 0; u < threads; ++u) resize_arrays(found[static_cast<std::size_t>(u)].contacts, 0);
+  std::vector<Index>& all = d.scratch.tools.in_box;
+  const std::size_t n = p.size();
+#pragma omp parallel num_threads(threads) if (static_cast<std::ptrdiff_t>(n) > parallel_threshold())
+  {
+    const int id = omp_get_thread_num(), nt = omp_get_num_threads();
+    ToolContactsFound& own = found[static_cast<std::size_t>(id)];
+    own.in_box.clear();
+    for (std::size_t k = n * id / nt; k < n * (id + 1) / nt; ++k) {
+      const Vec3& x = p.position[k];
+      if (!((x.array() < lo.array()).any() || (x.array() > hi.array()).any())) own.in_box.push_back(static_cast<Index>(k));
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      all.clear();
+      for (int u = 0; u < nt; ++u) all.insert(all.end(), found[static_cast<std::size_t>(u)].in_box.begin(),
+                                              found[static_cast<std::size_t>(u)].in_box.end());
+    }  // (an implicit barrier)
+    const std::size_t m = all.size();
+    for (std::size_t q = m * id / nt; q < m * (id + 1) / nt; ++q) {
+      const std::size_t k = all[q];
+      sphere_mesh_contacts(geo.topology, geo.index, p.position[k] - origin, p.radius[k], own.mesh, own.candidates);
+      for (const MeshContact& c : own.mesh) tool_contact(model, tool, p, old, k, c, origin, own.contacts);
+    }
+  }
+}
+
 }  // namespace
 
 void compute_tool_forces(const Model& model, Data& d) {
@@ -47,68 +111,8 @@ void compute_tool_forces(const Model& model, Data& d) {
     const Vec3 lo = geo.lo + origin - Vec3::Constant(rmax), hi = geo.hi + origin + Vec3::Constant(rmax);
 
     const int threads = omp_get_max_threads();
-    // Each thread's contacts and search buffers, kept from step to step (sim/scratch.hpp).
     std::vector<ToolContactsFound>& found = d.scratch.tools.threads;
-    if (found.size() < static_cast<std::size_t>(threads)) found.resize(static_cast<std::size_t>(threads));
-    for (int u = 0; u < threads; ++u) resize_arrays(found[static_cast<std::size_t>(u)].contacts, 0);
-    const std::size_t n = p.size();
-#pragma omp parallel num_threads(threads) if (static_cast<std::ptrdiff_t>(n) > parallel_threshold())
-    {
-      const int id = omp_get_thread_num(), nt = omp_get_num_threads();
-      ToolState& mine = found[static_cast<std::size_t>(id)].contacts;
-      std::vector<MeshContact>& contacts = found[static_cast<std::size_t>(id)].mesh;
-      std::vector<Index>& scratch = found[static_cast<std::size_t>(id)].candidates;
-      // The particles inside the tool's box, found over contiguous ranges and joined in thread
-      // order (so sorted by particle), then shared out evenly: the box holds a small region of
-      // the bed, which would otherwise fall to one thread's range.
-      std::vector<Index>& in_box = found[static_cast<std::size_t>(id)].in_box;
-      in_box.clear();
-      for (std::size_t k = n * id / nt; k < n * (id + 1) / nt; ++k) {
-        const Vec3& x = p.position[k];
-        if (!((x.array() < lo.array()).any() || (x.array() > hi.array()).any())) in_box.push_back(static_cast<Index>(k));
-      }
-#pragma omp barrier
-#pragma omp single
-      {
-        std::vector<Index>& all = d.scratch.tools.in_box;
-        all.clear();
-        for (int u = 0; u < nt; ++u) {
-          const std::vector<Index>& part = found[static_cast<std::size_t>(u)].in_box;
-          all.insert(all.end(), part.begin(), part.end());
-        }
-      }  // (an implicit barrier)
-      const std::vector<Index>& all = d.scratch.tools.in_box;
-      const std::size_t m = all.size();
-      for (std::size_t q = m * id / nt; q < m * (id + 1) / nt; ++q) {
-        const std::size_t k = all[q];
-        const Vec3& x = p.position[k];
-        const double r = p.radius[k];
-        sphere_mesh_contacts(geo.topology, geo.index, x - origin, r, contacts, scratch);
-        for (const MeshContact& c : contacts) {
-          const Vec3 n_to_tool = -c.normal;
-          const double overlap = r - c.distance;
-          const double arm = r - 0.5 * overlap;
-          const Vec3 v_rel = tool.velocity - (p.velocity[k] + p.spin[k].cross(arm * n_to_tool));
-          const LinearContact law = make_linear_contact(
-              in_series(p.kn[k], tool.kn), in_series(p.ks[k], tool.ks), std::min(p.friction[k], tool.friction),
-              p.inv_mass[k],
-              shear_dashpot_inverse_mass(model.damping.shear_mass_with_rotation, p.inv_mass[k], r * r * p.inv_inertia[k]),
-              model.damping.viscous, model.damping.shear_dashpot_while_sliding);
-          Vec3 shear = previous_shear(old, static_cast<Index>(k), c.key());
-          double fn = 0.0;
-          const Vec3 f = linear_contact_force(law, n_to_tool, overlap, v_rel, model.dt, shear, fn);
-          PairResult res;
-          res.force_on_i = f.cast<float>();
-          res.torque_on_i = (arm * n_to_tool.cross(f)).cast<float>();
-          mine.particle.push_back(static_cast<Index>(k));
-          mine.key.push_back(c.key());
-          mine.shear.push_back(shear);
-          mine.point.push_back(c.point + origin);
-          mine.normal_force.push_back(fn);
-          mine.result.push_back(res);
-        }
-      }
-    }
+    find_tool_contacts(model, tool, d, old, origin, lo, hi, threads);
     // The threads' contacts joined in thread order (sorted by particle), into last step's
     // storage for this tool.
     ToolState& fresh = d.scratch.tools.spare[t];
@@ -116,7 +120,7 @@ void compute_tool_forces(const Model& model, Data& d) {
     fresh.force = Vec3::Zero();
     fresh.torque = Vec3::Zero();
     for (int u = 0; u < threads; ++u) append_rows(fresh, found[static_cast<std::size_t>(u)].contacts);
-    fresh.incidence.build_one_sided(n, fresh.particle);
+    fresh.incidence.build_one_sided(p.size(), fresh.particle);
     // The soil's force and moment on the tool: the reaction of each contact, in list order.
     const Vec3 mount = origin + tool.mount;
     for (std::size_t k = 0; k < fresh.size(); ++k) {
