@@ -61,39 +61,49 @@ TEST(Bed, EverySphereOfAMixedBedKeepsTheMassOfItsOwnRadius) {
   EXPECT_GT(largest / smallest, 1.15) << "a bed of mixed sizes";
 }
 
+namespace {
+
+// A small bed by deposition, checked: every sphere inside the bin and below the bed height, the
+// bed reaching that height.
+BedReport deposit(double friction, double margin, double porosity = 0.40) {
+  BedSpec spec = small_bed_spec();
+  spec.porosity = porosity;
+  spec.method = BedMethod::deposition;
+  spec.deposition_friction = friction;
+  spec.deposition_margin = margin;
+  Model model = bed_model(spec);
+  Data d;
+  const BedReport r = build_bed(spec, model, d);
+  for (std::size_t k = 0; k < d.particles.size(); ++k) {
+    const Vec3& x = d.particles.position[k];
+    EXPECT_LE(x.z(), spec.height);
+    EXPECT_GE(x.z(), 0.0);
+    EXPECT_LE(std::abs(x.y()), 0.5 * spec.bin.width);
+    EXPECT_GE(x.x(), 0.0);
+    EXPECT_LE(x.x(), spec.bin.length);
+  }
+  EXPECT_GT(r.trimmed, 0u);
+  EXPECT_GT(r.top, spec.height - 2.0 * spec.diameter);  // (the top sphere's centre, a radius or so below)
+  return r;
+}
+
+}  // namespace
+
 // Deposition: the particles at their size dropped from a loose column. The friction they fall
-// with sets the packing (frictionless spheres pour densest), every sphere ends inside the bin
-// and below the bed height, the bed reaches that height; and a count that frictionless spheres
-// pack into less than the bed's height (porosity 0.5 asked, 0.41 poured) with no margin is
-// refused rather than giving a short bed.
+// with sets the packing (frictionless spheres pour densest). (Two beds: left out of the
+// sanitized run, which builds a deposited bed in the next test.)
 TEST(Bed, DepositionPacksDenserWithLessFrictionAndFillsTheBin) {
-  auto deposit = [](double friction, double margin, double porosity = 0.40) {
-    BedSpec spec = small_bed_spec();
-    spec.porosity = porosity;
-    spec.method = BedMethod::deposition;
-    spec.deposition_friction = friction;
-    spec.deposition_margin = margin;
-    Model model = bed_model(spec);
-    Data d;
-    const BedReport r = build_bed(spec, model, d);
-    for (std::size_t k = 0; k < d.particles.size(); ++k) {
-      const Vec3& x = d.particles.position[k];
-      EXPECT_LE(x.z(), spec.height);
-      EXPECT_GE(x.z(), 0.0);
-      EXPECT_LE(std::abs(x.y()), 0.5 * spec.bin.width);
-      EXPECT_GE(x.x(), 0.0);
-      EXPECT_LE(x.x(), spec.bin.length);
-    }
-    EXPECT_GT(r.trimmed, 0u);
-    EXPECT_GT(r.top, spec.height - 2.0 * spec.diameter);  // (the top sphere's centre, a radius or so below)
-    return r;
-  };
   const BedReport smooth = deposit(0.0, 0.10), rough = deposit(0.5, 0.30);
   EXPECT_LT(smooth.porosity + 0.03, rough.porosity) << smooth.porosity << " " << rough.porosity;
   std::printf("deposited in the small bin: porosity %.4f frictionless, %.4f at friction 0.5\n", smooth.porosity,
               rough.porosity);
   EXPECT_GT(smooth.porosity, 0.30);  // (no sphere packing is denser than 0.26; random ones stop near 0.36)
   EXPECT_GT(smooth.bonds, smooth.particles);
+}
+
+// A count that frictionless spheres pack into less than the bed's height (porosity 0.5 asked,
+// 0.41 poured) with no margin is refused rather than giving a short bed.
+TEST(Bed, ADepositedBedShortOfItsHeightIsRefused) {
   try {
     deposit(0.0, 0.0, 0.50);
     ADD_FAILURE() << "a bed short of its height was accepted";
