@@ -165,6 +165,7 @@ namespace {
 // rng, and the scale they start at so that they fill spec.start_fraction of the bed.
 struct DrawnParticles {
   std::vector<double> radii;
+  double solid = 0.0;  // their volume
   double start_scale = 1.0;
 };
 
@@ -190,6 +191,7 @@ DrawnParticles draw_particles(const BedSpec& spec, std::mt19937_64& rng, double 
     r = mean_r * (1.0 + spec.diameter_spread * (2.0 * uniform01(rng) - 1.0));
     solid += sphere_volume(r);
   }
+  drawn.solid = solid;
   const double fraction = solid / volume / (1.0 + extra);  // (the margin is trimmed off: not in the bed)
   if (fraction > 0.70)
     throw std::invalid_argument("bed: " + std::to_string(n) + " particles would fill " +
@@ -258,10 +260,8 @@ void make_by_deposition(const BedSpec& spec, Model& model, Data& d, std::mt19937
                         BedReport& report, bool& converged) {
   const DrawnParticles drawn = draw_particles(spec, rng, spec.deposition_margin);
   add_drawn(spec, drawn, d);
-  double solid = 0.0;
-  for (double r : drawn.radii) solid += sphere_volume(r);
   BedSpec column = spec;
-  column.height = std::max(spec.height, solid / (spec.bin.length * spec.bin.width * spec.start_fraction));
+  column.height = std::max(spec.height, drawn.solid / (spec.bin.length * spec.bin.width * spec.start_fraction));
   random_fill(column, drawn.radii, rng, d.particles);
   Particles& p = d.particles;
   const double falling = spec.deposition_friction >= 0.0 ? spec.deposition_friction : spec.material.friction;
