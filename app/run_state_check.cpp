@@ -6,13 +6,14 @@
 
 namespace soilbin {
 
-void check_run_state(const Scene& scene, const Data& d, std::uint64_t step) {
+double check_run_state(const Scene& scene, const Data& d, std::uint64_t step) {
   const Particles& p = d.particles;
+  double fastest2 = 0.0;
   const double half = 0.5 * scene.bed.bin.width, length = scene.bed.bin.length;
   for (std::size_t k = 0; k < p.size(); ++k) {
     const Vec3& x = p.position[k];
-    std::ostringstream msg;
     if (!x.allFinite() || !p.velocity[k].allFinite()) {
+      std::ostringstream msg;
       msg << "step " << step << ": particle " << p.id[k]
           << " has a non-finite position or velocity; the time step is probably too large for the stiffness "
              "(lower [run] dt_factor) or a tool is too stiff for it";
@@ -20,21 +21,22 @@ void check_run_state(const Scene& scene, const Data& d, std::uint64_t step) {
     }
     const double r = p.radius[k];
     if (x.z() < -r || x.x() < -r || x.x() > length + r || std::abs(x.y()) > half + r) {
+      std::ostringstream msg;
       msg << "step " << step << ": particle " << p.id[k] << " left the bin at (" << x.x() << ", " << x.y() << ", "
           << x.z() << ") m through a wall or the floor; the step is probably unstable (lower [run] dt_factor)";
       throw UnstableRun(msg.str());
     }
+    fastest2 = std::max(fastest2, p.velocity[k].squaredNorm());
   }
+  return std::sqrt(fastest2);
 }
 
 void RunStateCheck::at_step(const Data& data, std::uint64_t step) {
   if (every_ == 0 || step % every_ != 0) return;
   ++checks_;
-  check_run_state(scene_, data, step);
-  double fastest2 = 0.0;
-  for (const Vec3& v : data.particles.velocity) fastest2 = std::max(fastest2, v.squaredNorm());
-  if (std::sqrt(fastest2) > fastest_) {
-    fastest_ = std::sqrt(fastest2);
+  const double fastest = check_run_state(scene_, data, step);
+  if (fastest > fastest_) {
+    fastest_ = fastest;
     fastest_step_ = step;
   }
   last_sound_ = step;

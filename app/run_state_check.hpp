@@ -16,8 +16,9 @@ struct UnstableRun : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Throws UnstableRun when the state of `data` at `step` is bad, in a bin of the scene's size.
-void check_run_state(const Scene& scene, const Data& data, std::uint64_t step);
+// Throws UnstableRun when the state of `data` at `step` is bad, in a bin of the scene's size;
+// else returns the fastest particle's speed.
+double check_run_state(const Scene& scene, const Data& data, std::uint64_t step);
 
 // The check as the pass runs it, every `every` steps, keeping what it found: how often it
 // looked, the last step found sound, and the fastest particle it saw (the first sign of a
