@@ -52,6 +52,16 @@ function(soilbin_export_folder target scope folder)
   target_include_directories(${target} ${scope} ${root})
 endfunction()
 
+# The orchestration around the engine (scene files, sweeps, reports, the pass's observers, the
+# tests) is compiled at -O1 in Release and with precompiled headers: it is two thirds of the
+# compile time and none of the hot loop (docs/testing.md, "CI time"). Without -ffast-math the
+# optimisation level does not change floating-point results, so a pass writes the same bytes.
+# The engine (sim/), the contact code (geometry/) and the figures keep CMAKE_BUILD_TYPE's flags.
+function(soilbin_orchestration target)
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
+  target_precompile_headers(${target} PRIVATE ${ARGN})
+endfunction()
+
 add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(sim)

@@ -53,6 +53,7 @@ target_compile_definitions(soilbin_tests PRIVATE SOILBIN_TEST_DATA="${CMAKE_CURR
                                                  SOILBIN_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}"
                                                  SOILBIN_EXE="$<TARGET_FILE:soilbin>")
 add_dependencies(soilbin_tests soilbin)
+soilbin_orchestration(soilbin_tests <gtest/gtest.h> <nlohmann/json.hpp> <filesystem> <fstream> <sstream> <string> <vector> <algorithm> <cmath>)
 include(GoogleTest)
 # One OpenMP thread per test by default: ctest -j2 already fills both cores, and spinning
 # OpenMP teams on an oversubscribed machine cost several times their work. Tests that need
