@@ -5,6 +5,7 @@
 
 #include "app/commands.hpp"
 #include "app/scene_tool.hpp"
+#include "geometry/frontal_area.hpp"
 #include "geometry/stl.hpp"
 #include "render/tool_image.hpp"
 #include "sim/checkpoint.hpp"
@@ -38,6 +39,11 @@ int run_tool_command(const ToolOptions& o) {
   j["depth"] = scene.tool.depth;
   j["mount"] = {tool.model.start.x() + tool.mount.x(), tool.model.start.y() + tool.mount.y(),
                 tool.model.start.z() + tool.mount.z()};
+  // What the soil ahead meets: the outline across the travel below the bed's surface (1 mm cells).
+  const FrontalProfile front = frontal_profile(placed, scene.bed.height);
+  j["frontal_area"] = front.area;
+  j["frontal_band"] = front.band;
+  j["frontal_width_by_band"] = front.width_by_band;
   j["repairs"] = tool.check.repairs;
   if (!o.stl.empty()) j["stl"] = o.stl;
   if (!o.png.empty()) j["png"] = o.png;
@@ -50,6 +56,10 @@ int run_tool_command(const ToolOptions& o) {
                 lo.z(), hi.z());
     std::printf("area %.4f m2, volume %.6f m3, point width %.4f m, depth %.3f m\n", placed.area(), placed.volume(),
                 tool.point_width, scene.tool.depth);
+    std::printf("frontal area below the surface %.1f cm2; widest across the travel, by %.0f mm band from the surface (mm):",
+                front.area * 1e4, front.band * 1e3);
+    for (const double w : front.width_by_band) std::printf(" %.0f", w * 1e3);
+    std::printf("\n");
     for (const std::string& r : tool.check.repairs) std::printf("repaired: %s\n", r.c_str());
     if (!o.stl.empty()) std::printf("written to %s\n", o.stl.c_str());
     if (!o.png.empty()) std::printf("drawn in %s\n", o.png.c_str());

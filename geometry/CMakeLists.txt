@@ -7,6 +7,7 @@ add_library(soilbin_geometry STATIC
   shapes.cpp
   subsoiler.cpp
   sphere_contact.cpp
+  frontal_area.cpp
   mesh_cgal.cpp
   triangle_index.cpp
   disturbed_area.cpp

@@ -16,6 +16,7 @@ add_executable(soilbin_tests
   test_tool.cpp
   test_stl.cpp
   test_subsoiler.cpp
+  test_frontal_area.cpp
   test_plot.cpp
   test_disturbed.cpp
   test_scene.cpp
