@@ -146,11 +146,11 @@ void read_tool(Table& top, Scene& s, const std::string& path) {
   if (tool.value()) {
     ToolSpec& t = s.tool;
     t.present = true;
-    t.kind = tool.text("kind", t.kind, {"", "the paper's points on the curved shank, the arc calibration subsoiler, or a user STL"},
-                       "T1, T2, T3, T4, arc, stl");
-    const std::set<std::string> kinds = {"T1", "T2", "T3", "T4", "arc", "stl"};
+    t.kind = tool.text("kind", t.kind, {"", "the paper's points on the curved shank, the arc calibration subsoiler, a flat blade at a rake, or a user STL"},
+                       "T1, T2, T3, T4, arc, blade, stl");
+    const std::set<std::string> kinds = {"T1", "T2", "T3", "T4", "arc", "blade", "stl"};
     if (!kinds.count(t.kind))
-      Table::fail(*tool.raw("kind"), "key 'tool.kind' = \"" + t.kind + "\" is not a tool", "one of T1, T2, T3, T4, arc, stl");
+      Table::fail(*tool.raw("kind"), "key 'tool.kind' = \"" + t.kind + "\" is not a tool", "one of T1, T2, T3, T4, arc, blade, stl");
     t.file = tool.text("file", t.file, {"", "the STL file for kind = \"stl\" (relative to the scene file)"});
     if (t.kind == "stl" && t.file.empty())
       Table::fail(*tool.value(), "[tool] kind = \"stl\" needs a file", "add file = \"path/to/tool.stl\"");
@@ -208,6 +208,10 @@ void read_tool(Table& top, Scene& s, const std::string& path) {
     length("arc_tip_width", p.arc_tip_width, "**assumption**: the calibration subsoiler's chisel tip width");
     length("arc_tip_thickness", p.arc_tip_thickness, "**assumption**: the calibration subsoiler's chisel tip thickness");
     p.arc_segments = static_cast<int>(shape.integer("arc_segments", p.arc_segments, 2, 1000, {"", "facets along each curved part"}));
+    length("blade_width", p.blade_width, "kind = \"blade\": its width across the travel");
+    length("blade_thickness", p.blade_thickness, "kind = \"blade\": its thickness");
+    p.blade_rake = shape.number("blade_rake", p.blade_rake, 10.0, 90.0, {"deg", "kind = \"blade\": its rake, the face's angle from the horizontal (90: upright)"});
+    length("blade_height", p.blade_height, "kind = \"blade\": the vertical extent of its face");
     shape.finish();
     tool.finish();
   }

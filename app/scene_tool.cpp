@@ -85,6 +85,11 @@ std::vector<std::string> dimension_lines(const ToolSpec& spec) {
     mm("tip", p.arc_tip_width, "tip width (assumed)");
     return out;
   }
+  if (k == "blade") {
+    mm("width", p.blade_width, "blade width"); deg("rake", p.blade_rake, "rake");
+    mm("thickness", p.blade_thickness, "blade thickness");
+    return out;
+  }
   if (k == "stl") return out;
   mm("w", p.w, "point width"); deg("delta", p.delta, "point lift");
   mm("M1", p.M1, "shank length"); mm("M2", p.M2, "straight part"); mm("N", p.N, "shank chord");

@@ -1,10 +1,12 @@
 #include "geometry/subsoiler.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "core/constants.hpp"
 #include "geometry/mesh_ops.hpp"
+#include "geometry/shapes.hpp"
 
 namespace soilbin {
 
@@ -151,9 +153,31 @@ void to_tool_frame(BuiltTool& t) {
   t.mount += shift;
 }
 
+// A flat plate whose lower front edge leads and whose face rises backwards at the rake angle:
+// the soil ahead rides up its upper face, as up a tine's.
+BuiltTool build_blade(const SubsoilerParams& p) {
+  if (!(p.blade_rake >= 10.0 && p.blade_rake <= 90.0)) throw GeometryError("blade: the rake must be 10 to 90 degrees");
+  const double a = rad(p.blade_rake);
+  const double length = p.blade_height / std::sin(a);
+  // Lying flat behind x = 0, then turned about y so that its back rises.
+  TriangleMesh plate = box_mesh(Vec3(-length, -0.5 * p.blade_width, 0.0), Vec3(0.0, 0.5 * p.blade_width, p.blade_thickness));
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd(a, Vec3::UnitY()).toRotationMatrix();
+  plate.transform(turn, Vec3::Zero());
+  BuiltTool t;
+  t.mesh = std::move(plate);
+  t.mount = turn * Vec3(-length, 0.0, 0.5 * p.blade_thickness);
+  t.point_width = p.blade_width;
+  char text[96];
+  std::snprintf(text, sizeof text, "flat blade at a rake of %.0f deg", p.blade_rake);
+  t.description = text;
+  to_tool_frame(t);
+  return t;
+}
+
 }  // namespace
 
 BuiltTool build_subsoiler(const std::string& kind, const SubsoilerParams& p) {
+  if (kind == "blade") return build_blade(p);
   if (p.M2 >= p.M1) throw GeometryError("subsoiler: M2 (straight part) must be shorter than M1 (whole shank)");
   if (!(p.gamma > p.delta)) throw GeometryError("subsoiler: gamma must exceed delta (the shank bends forward)");
   BuiltTool t;
@@ -195,7 +219,7 @@ BuiltTool build_subsoiler(const std::string& kind, const SubsoilerParams& p) {
     t.point_width = p.arc_tip_width;
     t.description = "arc-shaped standard subsoiler (vertical shank)";
   } else {
-    throw GeometryError("unknown tool kind '" + kind + "' (T1, T2, T3, T4, arc or an STL file)");
+    throw GeometryError("unknown tool kind '" + kind + "' (T1, T2, T3, T4, arc, blade or an STL file)");
   }
 
   // The shank stands on the point's upper surface (its lower face 3 mm into it), tangent to

@@ -42,6 +42,12 @@ struct SubsoilerParams {
   double arc_tip_width = 0.060;
   double arc_tip_thickness = 0.015;
   int arc_segments = 24;           // facets along each curved part
+  // A flat blade (kind "blade"): not one of the paper's tools, but the classic tine of soil
+  // mechanics, for measuring what the rake angle alone does to the draft (docs/fidelity.md).
+  double blade_width = 0.060;      // across the travel
+  double blade_thickness = 0.015;
+  double blade_rake = 90;          // degrees from the horizontal; 90 is upright
+  double blade_height = 0.6;       // vertical extent of its face, from the lower edge up
 };
 
 struct BuiltTool {
@@ -51,7 +57,8 @@ struct BuiltTool {
   std::string description;
 };
 
-// kind: "T1", "T2", "T3", "T4" (shank + point) or "arc" (calibration subsoiler).
+// kind: "T1", "T2", "T3", "T4" (shank + point), "arc" (calibration subsoiler) or "blade" (a
+// flat plate at a rake angle, without a shank).
 // Throws GeometryError for an unknown kind or parameters that make no solid.
 BuiltTool build_subsoiler(const std::string& kind, const SubsoilerParams& p);
 

@@ -6,6 +6,7 @@
 
 #include "geometry/mesh_ops.hpp"
 #include "core/constants.hpp"
+#include "geometry/frontal_area.hpp"
 #include "geometry/subsoiler.hpp"
 #include "tests/mesh_helpers.hpp"
 
@@ -85,4 +86,31 @@ TEST(Subsoiler, UnknownKindOrImpossibleShankIsRefused) {
   EXPECT_THROW(build_subsoiler("T9", p), GeometryError);
   p.M2 = p.M1 + 0.1;
   EXPECT_THROW(build_subsoiler("T1", p), GeometryError);
+}
+
+// The blade of the rake study: a plate of the given width, thickness and rake, whose outline
+// across the travel below the surface is its width times the depth at every rake.
+TEST(Subsoiler, TheBladeIsAPlateAtItsRakeAndMeetsTheSameAreaAtEveryRake) {
+  for (const double rake : {30.0, 60.0, 90.0}) {
+    SubsoilerParams p;
+    p.blade_rake = rake;
+    const BuiltTool t = build_subsoiler("blade", p);
+    const MeshCheck check = check_mesh(t.mesh);
+    EXPECT_TRUE(check.manifold && check.closed && check.outward && !check.self_intersecting) << rake;
+    Vec3 lo, hi;
+    t.mesh.bounds(lo, hi);
+    const double a = rake * kDeg, length = p.blade_height / std::sin(a);
+    EXPECT_NEAR(hi.x(), 0.0, 1e-12);
+    EXPECT_NEAR(lo.z(), 0.0, 1e-12);
+    EXPECT_NEAR(hi.x() - lo.x(), length * std::cos(a) + p.blade_thickness * std::sin(a), 1e-9) << rake;
+    EXPECT_NEAR(hi.z() - lo.z(), p.blade_height + p.blade_thickness * std::cos(a), 1e-9) << rake;
+    EXPECT_NEAR(hi.y() - lo.y(), p.blade_width, 1e-12);
+    EXPECT_NEAR(t.mesh.volume(), length * p.blade_width * p.blade_thickness, 1e-9) << rake;
+    // 300 mm into a bed whose surface is at z = 0.3 m (the tool's frame, bottom at 0).
+    const FrontalProfile front = frontal_profile(t.mesh, 0.3, 0.001);
+    EXPECT_NEAR(front.area, p.blade_width * 0.3, 0.5 * (2 * 0.3 + p.blade_width) * 0.001) << rake;
+  }
+  SubsoilerParams flat;
+  flat.blade_rake = 5.0;
+  EXPECT_THROW(build_subsoiler("blade", flat), GeometryError);
 }
