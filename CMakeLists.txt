@@ -54,9 +54,9 @@ endfunction()
 
 # The orchestration around the engine (scene files, sweeps, reports, the pass's observers, the
 # tests) is compiled at -O1 in Release and with precompiled headers: it is two thirds of the
-# compile time and none of the hot loop (docs/testing.md, "CI time"). Without -ffast-math the
-# optimisation level does not change floating-point results, so a pass writes the same bytes.
-# The engine (sim/), the contact code (geometry/) and the figures keep CMAKE_BUILD_TYPE's flags.
+# compile time and none of the hot loop (docs/testing.md, "CI time"). Without -ffast-math GCC is
+# value-safe at any level (checked: a pass writes the same bytes). sim/, geometry/ and render/
+# keep CMAKE_BUILD_TYPE's flags.
 function(soilbin_orchestration target)
   target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
   target_precompile_headers(${target} PRIVATE ${ARGN})

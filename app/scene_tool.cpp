@@ -87,7 +87,7 @@ std::vector<std::string> dimension_lines(const ToolSpec& spec) {
   }
   if (k == "blade") {
     mm("width", p.blade_width, "blade width"); deg("rake", p.blade_rake, "rake");
-    mm("thickness", p.blade_thickness, "blade thickness");
+    mm("thickness", p.blade_thickness, "blade thickness"); mm("height", p.blade_height, "face height");
     return out;
   }
   if (k == "stl") return out;

@@ -6,7 +6,6 @@
 
 #include "core/constants.hpp"
 #include "geometry/mesh_ops.hpp"
-#include "geometry/shapes.hpp"
 
 namespace soilbin {
 
@@ -154,18 +153,19 @@ void to_tool_frame(BuiltTool& t) {
 }
 
 // A flat plate whose lower front edge leads and whose face rises backwards at the rake angle:
-// the soil ahead rides up its upper face, as up a tine's.
+// the soil ahead rides up its upper face, as up a tine's. Its section is a parallelogram with a
+// horizontal bottom, so that the leading edge is the lowest point at every rake and reaches the
+// working depth.
 BuiltTool build_blade(const SubsoilerParams& p) {
   if (!(p.blade_rake >= 10.0 && p.blade_rake <= 90.0)) throw GeometryError("blade: the rake must be 10 to 90 degrees");
   const double a = rad(p.blade_rake);
-  const double length = p.blade_height / std::sin(a);
-  // Lying flat behind x = 0, then turned about y so that its back rises.
-  TriangleMesh plate = box_mesh(Vec3(-length, -0.5 * p.blade_width, 0.0), Vec3(0.0, 0.5 * p.blade_width, p.blade_thickness));
-  const Eigen::Matrix3d turn = Eigen::AngleAxisd(a, Vec3::UnitY()).toRotationMatrix();
-  plate.transform(turn, Vec3::Zero());
+  const double rise = p.blade_height / std::tan(a);      // how far behind the edge the face's top is
+  const double sole = p.blade_thickness / std::sin(a);   // the bottom's length: the plate's thickness across its face
+  const std::vector<Vec3> section = {Vec3(0, 0, 0), Vec3(-rise, 0, p.blade_height), Vec3(-rise - sole, 0, p.blade_height),
+                                     Vec3(-sole, 0, 0)};
   BuiltTool t;
-  t.mesh = std::move(plate);
-  t.mount = turn * Vec3(-length, 0.0, 0.5 * p.blade_thickness);
+  t.mesh = extruded_profile(section, {{0, 1, 2}, {0, 2, 3}}, p.blade_width);
+  t.mount = Vec3(-rise - 0.5 * sole, 0.0, p.blade_height);
   t.point_width = p.blade_width;
   char text[96];
   std::snprintf(text, sizeof text, "flat blade at a rake of %.0f deg", p.blade_rake);

@@ -4,11 +4,13 @@
 #
 #   scripts/run-cases.sh NAME FILE:CASE [FILE:CASE ...]
 #
-# FILE is a sweep (`soilbin sweep`) or a study (`soilbin study`, when its file has [calibration]).
-# Environment: SOILBIN (the binary, default build/app/soilbin), THREADS (per case, default 1),
-# NICE (default 10). The log is output/logs/NAME.log, each case's output output/logs/NAME-FILE-CASE.out.
-# A case that stops (killed, or the session ends) resumes from its checkpoint when run again.
+# FILE is a sweep (`soilbin sweep`) or a study (`soilbin study`, when its file has a
+# [calibration] table), relative to the repository. Environment: SOILBIN (the binary, default
+# build/app/soilbin), THREADS (per case, default 1), NICE (default 10). The log is
+# output/logs/NAME.log, each case's output output/logs/NAME-<file's path>-CASE.out. A case that
+# stops (killed, or the session ends) resumes from its checkpoint when run again.
 set -u
+cd "$(dirname "$0")/.."
 if [ $# -lt 2 ]; then
   echo "usage: $0 NAME FILE:CASE [FILE:CASE ...]" >&2
   exit 2
@@ -25,9 +27,10 @@ for job in "$@"; do
     exit 2
   fi
   command=sweep
-  if grep -q '^\[calibration\]' "$file"; then command=study; fi
-  out=output/logs/$name-$(basename "$file" .toml)-$case_number.out
+  if grep -Eq '^[[:space:]]*\[[[:space:]]*calibration[[:space:]]*\]' "$file"; then command=study; fi
+  out=output/logs/$name-$(echo "${file%.toml}" | tr '/' '_')-$case_number.out
   echo "$(date -u +%FT%TZ) start $command $file --case $case_number ($soilbin, $threads thread(s))" >> "$log"
   nice -n "${NICE:-10}" "$soilbin" "$command" "$file" --case "$case_number" --threads "$threads" > "$out" 2>&1
-  echo "$(date -u +%FT%TZ) end $file case $case_number rc=$?" >> "$log"
+  rc=$?
+  echo "$(date -u +%FT%TZ) end $file case $case_number rc=$rc" >> "$log"
 done

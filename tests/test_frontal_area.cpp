@@ -17,12 +17,35 @@ constexpr double kSurface = 0.5;
 constexpr double kCell = 0.001;
 
 TEST(FrontalArea, AnUprightBoxIsItsWidthTimesItsDepth) {
-  // 40 mm across the travel, reaching 300 mm below the surface and 200 mm above it.
+  // 40 mm across the travel, reaching 300 mm below the surface and 200 mm above it: on the
+  // raster's grid, so exactly 40 x 300 cells.
   const FrontalProfile p = frontal_profile(box_mesh(Vec3(0.0, -0.02, 0.2), Vec3(0.1, 0.02, 0.7)), kSurface, kCell);
-  EXPECT_NEAR(p.area, 0.04 * 0.3, 0.5 * (2 * 0.3 + 0.04) * kCell);
+  EXPECT_NEAR(p.area, 0.04 * 0.3, 1e-12);
   EXPECT_NEAR(p.deepest, 0.3, 1e-12);
   ASSERT_EQ(p.width_by_band.size(), 6u);
-  for (const double w : p.width_by_band) EXPECT_NEAR(w, 0.04, kCell);
+  for (const double w : p.width_by_band) EXPECT_NEAR(w, 0.04, 1e-12);
+}
+
+TEST(FrontalArea, AnOutlineThroughCellCentresCountsOnOneSideOnly) {
+  // A small box above the soil moves the raster's origin by half a cell, so that the upright
+  // box's sides and bottom pass through cell centres: still 40 cells across, 300 rows.
+  const TriangleMesh tools = joined({box_mesh(Vec3(0.0, -0.02, 0.2), Vec3(0.1, 0.02, 0.7)),
+                                     box_mesh(Vec3(0.0, -0.0505, 0.1995), Vec3(0.1, -0.0405, 0.7))});
+  const FrontalProfile p = frontal_profile(tools, kSurface, kCell);
+  // Row centres at z = 0.200, 0.201, ..., 0.499 (the row at the surface is not below it): the
+  // marker 10 cells x 300 rows; the box 40 cells (its left side counts, its right side not) x
+  // 299 rows (its bottom, through the lowest row's centres, does not count).
+  EXPECT_NEAR(p.area, (10 * 300 + 40 * 299) * kCell * kCell, 1e-12);
+  ASSERT_EQ(p.width_by_band.size(), 6u);
+  EXPECT_NEAR(p.width_by_band[2], 0.05, 1e-12);  // 40 + 10 cells in a row, not 41 + 11
+}
+
+TEST(FrontalArea, ADepthOnABandsEdgeGivesNoEmptyBand) {
+  // 150 mm below the surface: three bands of 50 mm (0.5 - 0.35 is 0.15000000000000002).
+  const FrontalProfile p = frontal_profile(box_mesh(Vec3(0.0, -0.02, 0.35), Vec3(0.1, 0.02, 0.7)), kSurface, kCell);
+  ASSERT_EQ(p.width_by_band.size(), 3u);
+  for (const double w : p.width_by_band) EXPECT_NEAR(w, 0.04, 1e-12);
+  EXPECT_NEAR(p.area, 0.04 * 0.15, 1e-12);
 }
 
 TEST(FrontalArea, ATiltedBoxProjectsOnItsRotatedHeight) {
@@ -35,7 +58,8 @@ TEST(FrontalArea, ATiltedBoxProjectsOnItsRotatedHeight) {
   const double lowest = 0.45 - (L / 2 * std::sin(angle) + H / 2 * std::cos(angle));
   const FrontalProfile p = frontal_profile(box, kSurface, kCell);
   EXPECT_NEAR(p.deepest, kSurface - lowest, 1e-12);
-  EXPECT_NEAR(p.area, 0.04 * (kSurface - lowest), 0.5 * (2 * (kSurface - lowest) + 0.04) * kCell);
+  // 40 cells across exactly (the y edges are on the grid); the lowest row is partly covered.
+  EXPECT_NEAR(p.area, 0.04 * (kSurface - lowest), 0.04 * kCell + 1e-12);
 }
 
 TEST(FrontalArea, AWedgeNarrowsWithDepth) {
@@ -60,8 +84,8 @@ TEST(FrontalArea, TwoWingsCountTheirOwnWidthsNotTheGapBetween) {
   const TriangleMesh wings = joined({box_mesh(Vec3(0.0, -0.06, 0.3), Vec3(0.05, -0.04, 0.6)),
                                      box_mesh(Vec3(0.0, 0.04, 0.3), Vec3(0.05, 0.06, 0.6))});
   const FrontalProfile p = frontal_profile(wings, kSurface, kCell);
-  for (const double w : p.width_by_band) EXPECT_NEAR(w, 0.04, 2 * kCell);
-  EXPECT_NEAR(p.area, 2 * 0.02 * 0.2, 2 * 0.5 * (2 * 0.2 + 0.02) * kCell);
+  for (const double w : p.width_by_band) EXPECT_NEAR(w, 0.04, 1e-12);
+  EXPECT_NEAR(p.area, 2 * 0.02 * 0.2, 1e-12);
 }
 
 TEST(FrontalArea, AToolAboveTheSoilMeetsNothingAndABadCellIsRefused) {

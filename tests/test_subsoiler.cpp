@@ -2,6 +2,7 @@
 // which the contact search agrees with brute force.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "geometry/mesh_ops.hpp"
@@ -88,8 +89,9 @@ TEST(Subsoiler, UnknownKindOrImpossibleShankIsRefused) {
   EXPECT_THROW(build_subsoiler("T1", p), GeometryError);
 }
 
-// The blade of the rake study: a plate of the given width, thickness and rake, whose outline
-// across the travel below the surface is its width times the depth at every rake.
+// The blade of the rake study: a plate of the given width, thickness and rake whose leading
+// edge is its lowest point and whose face rises backwards, and whose outline across the travel
+// below the surface is its width times the depth at every rake.
 TEST(Subsoiler, TheBladeIsAPlateAtItsRakeAndMeetsTheSameAreaAtEveryRake) {
   for (const double rake : {30.0, 60.0, 90.0}) {
     SubsoilerParams p;
@@ -100,12 +102,18 @@ TEST(Subsoiler, TheBladeIsAPlateAtItsRakeAndMeetsTheSameAreaAtEveryRake) {
     Vec3 lo, hi;
     t.mesh.bounds(lo, hi);
     const double a = rake * kDeg, length = p.blade_height / std::sin(a);
-    EXPECT_NEAR(hi.x(), 0.0, 1e-12);
-    EXPECT_NEAR(lo.z(), 0.0, 1e-12);
-    EXPECT_NEAR(hi.x() - lo.x(), length * std::cos(a) + p.blade_thickness * std::sin(a), 1e-9) << rake;
-    EXPECT_NEAR(hi.z() - lo.z(), p.blade_height + p.blade_thickness * std::cos(a), 1e-9) << rake;
+    EXPECT_NEAR(hi.x() - lo.x(), p.blade_height / std::tan(a) + p.blade_thickness / std::sin(a), 1e-9) << rake;
+    EXPECT_NEAR(hi.z() - lo.z(), p.blade_height, 1e-12) << rake;
     EXPECT_NEAR(hi.y() - lo.y(), p.blade_width, 1e-12);
     EXPECT_NEAR(t.mesh.volume(), length * p.blade_width * p.blade_thickness, 1e-9) << rake;
+    // The leading edge (x = 0) lies on the bottom, and the face's top is behind it by
+    // height / tan(rake): the face rises backwards, not forwards.
+    double top_front = -1e9;
+    for (const Vec3& v : t.mesh.vertices) {
+      if (rake < 90.0 && std::abs(v.x()) < 1e-12) EXPECT_NEAR(v.z(), 0.0, 1e-12) << rake;
+      if (std::abs(v.z() - p.blade_height) < 1e-12) top_front = std::max(top_front, v.x());
+    }
+    EXPECT_NEAR(top_front, -p.blade_height / std::tan(a), 1e-9) << rake;
     // 300 mm into a bed whose surface is at z = 0.3 m (the tool's frame, bottom at 0).
     const FrontalProfile front = frontal_profile(t.mesh, 0.3, 0.001);
     EXPECT_NEAR(front.area, p.blade_width * 0.3, 0.5 * (2 * 0.3 + p.blade_width) * 0.001) << rake;
