@@ -74,9 +74,8 @@ FrontalProfile frontal_profile(const TriangleMesh& mesh, double surface_z, doubl
   r.y0 = lo.y();
   r.z0 = lo.z();
   r.ny = static_cast<long>(std::ceil((hi.y() - lo.y()) / cell)) + 1;
-  // Rows whose centres lie below the surface only.
-  r.nz = std::max(0L, static_cast<long>(std::ceil((surface_z - lo.z()) / cell - 0.5)));
-  while (r.nz > 0 && r.z_of(r.nz - 1) >= surface_z) --r.nz;  // against rounding either way
+  // Rows whose centres lie below the surface only (counted, so that no rounding of a division
+  // adds or drops the row at the surface).
   while (r.z_of(r.nz) < surface_z) ++r.nz;
   r.on.assign(static_cast<std::size_t>(r.ny * r.nz), 0);
   for (std::size_t f = 0; f < mesh.faces.size(); ++f) fill_triangle(r, mesh.corner(f, 0), mesh.corner(f, 1), mesh.corner(f, 2));
