@@ -110,7 +110,9 @@ TEST(Subsoiler, TheBladeIsAPlateAtItsRakeAndMeetsTheSameAreaAtEveryRake) {
     // height / tan(rake): the face rises backwards, not forwards.
     double top_front = -1e9;
     for (const Vec3& v : t.mesh.vertices) {
-      if (rake < 90.0 && std::abs(v.x()) < 1e-12) EXPECT_NEAR(v.z(), 0.0, 1e-12) << rake;
+      if (rake < 90.0 && std::abs(v.x()) < 1e-12) {
+        EXPECT_NEAR(v.z(), 0.0, 1e-12) << rake;
+      }
       if (std::abs(v.z() - p.blade_height) < 1e-12) top_front = std::max(top_front, v.x());
     }
     EXPECT_NEAR(top_front, -p.blade_height / std::tan(a), 1e-9) << rake;
