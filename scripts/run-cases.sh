@@ -6,8 +6,8 @@
 #   scripts/run-cases.sh NAME --queue QUEUE.txt
 #
 # With --queue, the jobs are the lines of QUEUE.txt (FILE:CASE each), taken from the top one at
-# a time: the file may be edited while it runs (a line added, moved or removed), and it is empty
-# when all have run.
+# a time: the file may be edited while it runs (a line added, moved or removed), and it has no
+# jobs left when all have run.
 #
 # FILE is a sweep (`soilbin sweep`) or a study (`soilbin study`, when its file has a
 # [calibration] table), relative to the repository. Environment: SOILBIN (the binary, default
@@ -51,7 +51,7 @@ run_job() {
   echo "$(date -u +%FT%TZ) end $file case $case_number rc=$rc" >> "$log"
 }
 if [ -n "$queue" ]; then
-  while next_job; do run_job || true; done
+  while next_job; do run_job || true; done  # (a bad line is logged and skipped)
 else
-  for job in "$@"; do run_job || [ $? -ne 2 ] || exit 2; done
+  for job in "$@"; do run_job || exit 2; done  # (a bad job stops a list given on the line)
 fi
