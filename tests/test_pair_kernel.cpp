@@ -24,14 +24,16 @@ std::vector<std::uint64_t> driven_ids(const Data& d) {
   return {order[0].second, order[1].second, order[2].second, order[3].second};
 }
 
-void drive(Data& d, const std::vector<std::uint64_t>& ids) {
+// lateral: a sideways jolt (m/s) on top of the steady drive.
+void drive(Data& d, const std::vector<std::uint64_t>& ids, double lateral) {
   for (std::size_t k = 0; k < d.particles.size(); ++k)
     if (std::find(ids.begin(), ids.end(), d.particles.id[k]) != ids.end())
-      d.particles.set_velocity(static_cast<Index>(k), Vec3(1.5, 0.2, -0.3));
+      d.particles.set_velocity(static_cast<Index>(k), Vec3(1.5, 0.2 + lateral, -0.3));
 }
 
 struct Coverage {
   std::size_t sliding = 0, stretched_bonds = 0;  // over all steps
+  std::size_t tilted = 0;  // shear springs the next step turns by more than the law's series covers
 };
 
 // Contacts at the Coulomb limit and bonded pairs apart, this step: the branches the
@@ -43,6 +45,11 @@ void count(const Data& d, Coverage& seen) {
     const double fn = pl.normal_force[k];
     const double mu = std::min(p.friction[pl.i[k]], p.friction[pl.j[k]]);
     if (fn > 0.0 && pl.shear[k].norm() >= 0.999 * mu * fn) ++seen.sliding;
+    // sin^2 of the stored spring's tilt out of the contact plane the next step sees, against
+    // the 1e-4 past which the law rotates it with a square root instead of its series.
+    const Vec3 delta = p.position[pl.j[k]] - p.position[pl.i[k]];
+    const double along = delta.dot(pl.shear[k]);
+    if (along * along >= 1e-4 * delta.squaredNorm() * pl.shear[k].squaredNorm() && along != 0.0) ++seen.tilted;
     const std::int32_t b = pl.bond[k];
     if (b >= 0 && d.bonds.intact[b] && fn == 0.0) ++seen.stretched_bonds;
   }
@@ -74,9 +81,12 @@ void expect_same_bytes(SmallBed bed, std::uint32_t expect_classes) {
   const std::vector<std::uint64_t> ids = driven_ids(scalar.data);
   const std::size_t broken_before = scalar.data.bonds.broken_total;
   Coverage seen;
+  // Every 40th step a jolt turns the driven particles' contacts by about 0.03 rad in one step,
+  // past the law's small-rotation series (a steady drive turns them by less than 1e-3 rad).
+  const double jolt = 0.03 * 0.02 / scalar.model.dt;
   for (int s = 0; s < 400; ++s) {
-    drive(scalar.data, ids);
-    drive(vector.data, ids);
+    drive(scalar.data, ids, s % 40 == 39 ? jolt : 0.0);
+    drive(vector.data, ids, s % 40 == 39 ? jolt : 0.0);
     step(scalar.model, scalar.data);
     step(vector.model, vector.data);
     ASSERT_TRUE(same_pair_state(scalar.data, vector.data)) << "pair forces differ at step " << s;
@@ -86,12 +96,14 @@ void expect_same_bytes(SmallBed bed, std::uint32_t expect_classes) {
   EXPECT_TRUE(same_bytes(scalar.data.particles.position, vector.data.particles.position));
   EXPECT_TRUE(same_bytes(scalar.data.particles.spin, vector.data.particles.spin));
   EXPECT_EQ(scalar.data.pairs.law_classes, expect_classes);
-  std::printf("%zu particles, %zu pairs; over the run: %zu bonds broke, %zu sliding contacts, %zu bonds apart\n",
+  std::printf("%zu particles, %zu pairs; over the run: %zu bonds broke, %zu sliding contacts, %zu bonds apart, "
+              "%zu springs tilted past the series\n",
               scalar.data.particles.size(), scalar.data.pairs.size(), scalar.data.bonds.broken_total - broken_before,
-              seen.sliding, seen.stretched_bonds);
+              seen.sliding, seen.stretched_bonds, seen.tilted);
   EXPECT_GT(scalar.data.bonds.broken_total - broken_before, 10u) << "no bond broke: the breakage path is untested";
   EXPECT_GT(seen.sliding, 100u) << "no contact slid: the Coulomb path is untested";
   EXPECT_GT(seen.stretched_bonds, 100u) << "no bond stretched apart: the gap path is untested";
+  EXPECT_GT(seen.tilted, 10u) << "no spring tilted past the series: the square-root rotation is untested";
 }
 
 }  // namespace
