@@ -10,8 +10,15 @@
 
 namespace soilbin_fuzz {
 
+// The one file a fuzzing process writes each input to; removed when the process ends.
+struct InputPath {
+  std::string path;
+  ~InputPath() { std::remove(path.c_str()); }
+};
+
 inline std::string input_file(const std::uint8_t* data, std::size_t size, const char* extension) {
-  static const std::string path = "/tmp/soilbin_fuzz_" + std::to_string(::getpid()) + extension;
+  static const InputPath input{"/tmp/soilbin_fuzz_" + std::to_string(::getpid()) + extension};
+  const std::string& path = input.path;
   std::FILE* f = std::fopen(path.c_str(), "wb");
   if (!f) __builtin_trap();
   if (size > 0) std::fwrite(data, 1, size, f);

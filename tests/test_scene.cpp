@@ -1,6 +1,7 @@
 // Scene and study files: every mistake is one clear error naming the file, the line and the key.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 #include <unistd.h>
+#include <vector>
 
 #include "app/scene.hpp"
 #include "app/study.hpp"
@@ -18,10 +20,21 @@ using namespace soilbin;
 namespace {
 
 // Each test runs in its own process (ctest -j): the process id keeps their files apart.
+// The files write_temp wrote, removed when the test program ends.
+struct TempFiles {
+  std::vector<std::string> paths;
+  ~TempFiles() {
+    for (const std::string& p : paths) std::remove(p.c_str());
+  }
+};
+TempFiles temp_files;
+
 std::string write_temp(const std::string& name, const std::string& text) {
   const std::string path =
       (std::filesystem::temp_directory_path() / ("soilbin_" + std::to_string(::getpid()) + "_" + name)).string();
   std::ofstream(path) << text;
+  if (std::find(temp_files.paths.begin(), temp_files.paths.end(), path) == temp_files.paths.end())
+    temp_files.paths.push_back(path);
   return path;
 }
 
