@@ -1,7 +1,6 @@
 // Scene and study files: every mistake is one clear error naming the file, the line and the key.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 
 #include <cstdio>
@@ -33,8 +32,7 @@ std::string write_temp(const std::string& name, const std::string& text) {
   const std::string path =
       (std::filesystem::temp_directory_path() / ("soilbin_" + std::to_string(::getpid()) + "_" + name)).string();
   std::ofstream(path) << text;
-  if (std::find(temp_files.paths.begin(), temp_files.paths.end(), path) == temp_files.paths.end())
-    temp_files.paths.push_back(path);
+  temp_files.paths.push_back(path);  // a name written twice is removed twice: harmless
   return path;
 }
 
