@@ -45,13 +45,21 @@ void flatten(const toml::value& v, const std::string& prefix, std::vector<Resolv
   for (const std::string& k : keys) flatten(v.as_table().at(k), prefix.empty() ? k : prefix + "." + k, out, shortest);
 }
 
-// One `dotted.key = value` line per value: equal documents give equal text however their files
-// were split, ordered or commented.
+// The settings that change how fast a pass runs, never what it computes (the motion is the
+// same to the bit: tests/test_neighbors.cpp, test_threads.cpp). They are left out of a case's
+// identity, so that a study may change them without its finished cases going stale.
+bool speed_only(const std::string& key) {
+  return key == "solver.skin" || key == "solver.partial_rebuilds" || key == "solver.threads";
+}
+
+// One `dotted.key = value` line per value that can change the motion: equal documents give
+// equal text however their files were split, ordered or commented.
 std::string canonical_toml(const toml::value& root) {
   std::vector<ResolvedValue> values;
   flatten(root, "", values);
   std::string out;
-  for (const ResolvedValue& r : values) out += r.key + " = " + r.value + "\n";
+  for (const ResolvedValue& r : values)
+    if (!speed_only(r.key)) out += r.key + " = " + r.value + "\n";
   return out;
 }
 

@@ -184,6 +184,20 @@ TEST(Scene, CommandLineSettingsOverrideTheFile) {
   EXPECT_TRUE(has(load_error(path, overlay_from_settings({"particles.kmm=3"})), "kmm")) << "an unknown key from --set";
 }
 
+TEST(Scene, SpeedSettingsAreNotPartOfACasesIdentity) {
+  // The skin, partial builds and threads change no bit of the motion, so a finished case or a
+  // checkpoint stays valid when a study changes them; a value that changes the motion does not.
+  const std::string path = write_temp("speed.toml", "[particles]\nkn = 1.0e4\nks = 1.0e4\n");
+  const std::string base = load_scene(path).resolved;
+  for (const char* setting : {"solver.skin=0.1", "solver.partial_rebuilds=false", "solver.threads=1"}) {
+    const Scene s = load_scene(path, overlay_from_settings({setting}), "--set");
+    EXPECT_EQ(s.resolved, base) << setting;
+  }
+  EXPECT_DOUBLE_EQ(load_scene(path, overlay_from_settings({"solver.skin=0.1"}), "--set").skin, 0.1) << "still read";
+  EXPECT_NE(load_scene(path, overlay_from_settings({"solver.reorder_every_steps=100"}), "--set").resolved, base);
+  EXPECT_NE(load_scene(path, overlay_from_settings({"solver.dt_factor=0.1"}), "--set").resolved, base);
+}
+
 TEST(Scene, IncludesComposeInOrderAndTheSceneHasTheLastWord) {
   write_temp("inc_bed.toml", "[particles]\nkn = 1.0e4\nks = 1.0e4\nfriction = 0.4\n[bed]\nheight = 0.3\n");
   write_temp("inc_soil.toml", "[particles]\nkn = 2.0e4\n");
