@@ -278,21 +278,46 @@ void draw_tools_figure(const Study& s, const std::string& root) {
                    (fs::path(root) / "fig1_tools.png").string());
 }
 
-// The points ranked by draft: ours, the measurements', the paper's.
+// The difference b - a of two points' drafts over the seeds both were run on, seed by seed
+// (the beds are shared, so the difference is paired), with its standard error; n < 2: none.
+Replicates paired_difference(const ReplicatedPass& a, const ReplicatedPass& b) {
+  std::vector<double> differences;
+  for (std::size_t i = 0; i < a.seeds.size(); ++i)
+    for (std::size_t j = 0; j < b.seeds.size(); ++j)
+      if (a.seeds[i] == b.seeds[j]) differences.push_back(b.passes[j].draft_mean - a.passes[i].draft_mean);
+  return differences.size() < 2 ? Replicates{} : replicate_stats(differences);
+}
+
+// The points ranked by draft: ours, the measurements', the paper's. Where two of ours that
+// follow each other differ by less than twice the standard error of their paired difference,
+// the report says that the seeds do not tell them apart.
 void write_rankings(std::ostringstream& md, const Study& s, const std::vector<ReplicatedPass>& replicated_points) {
-  auto ranking = [&](auto value) {
+  auto order_by = [&](auto value) {
     std::vector<std::size_t> order(s.points.size());
     std::iota(order.begin(), order.end(), std::size_t{0});
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return value(a) < value(b); });
+    return order;
+  };
+  auto ranking = [&](auto value) {
     std::string out;
-    for (std::size_t k : order) out += (out.empty() ? "" : " < ") + s.points[k].name;
+    for (std::size_t k : order_by(value)) out += (out.empty() ? "" : " < ") + s.points[k].name;
     return out;
   };
-  md << "\nRanking by draft: soilbin " << ranking([&](std::size_t k) { return replicated_points[k].draft.mean; })
+  auto ours = [&](std::size_t k) { return replicated_points[k].draft.mean; };
+  md << "\nRanking by draft: soilbin " << ranking(ours)
      << "; measured " << ranking([&](std::size_t k) { return s.points[k].measured; });
   if (std::all_of(s.points.begin(), s.points.end(), [](const StudyPoint& p) { return p.paper > 0; }))
     md << "; paper " << ranking([&](std::size_t k) { return s.points[k].paper; });
-  md << ".\n\n";
+  md << ".\n";
+  const std::vector<std::size_t> order = order_by(ours);
+  for (std::size_t r = 1; r < order.size(); ++r) {
+    const Replicates d = paired_difference(replicated_points[order[r - 1]], replicated_points[order[r]]);
+    if (d.n >= 2 && d.mean < 2.0 * d.se)
+      md << "\nThe seeds do not tell " << s.points[order[r - 1]].name << " and " << s.points[order[r]].name
+         << " apart: " << s.points[order[r]].name << " - " << s.points[order[r - 1]].name << " = " << f("%.1f", d.mean)
+         << " N, standard error " << f("%.1f", d.se) << " N over " << d.n << " paired seeds.\n";
+  }
+  md << "\n";
 }
 
 // Disturbed areas, forces and sizes of each point's pass.

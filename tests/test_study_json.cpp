@@ -165,7 +165,8 @@ TEST(StudyJson, AReplicatedStudyReportsMeansAndStandardErrorsOverSeeds) {
                       << "[calibration]\nscene = \"" << scenes << "/quick/calibration.toml\"\n"
                       << "parameter = \"tool.friction\"\nvalues = [0.1, 0.3]\nmeasured = 2021.0\n"
                       << "[points.T1]\nscene = \"" << scenes << "/quick/T1.toml\"\nmeasured = 4474.0\n"
-                      << "[points.T2]\nscene = \"" << scenes << "/quick/T2.toml\"\nmeasured = 2943.0\n";
+                      << "[points.T2]\nscene = \"" << scenes << "/quick/T2.toml\"\nmeasured = 2943.0\n"
+                      << "[points.T3]\nscene = \"" << scenes << "/quick/T3.toml\"\nmeasured = 3022.0\n";
   const soilbin::Study s = soilbin::load_study(file.string());
   ASSERT_EQ(s.parameter_keys, std::vector<std::string>{"tool.friction"});
   // The overlay reaches the scene: the protocol's stiffness, the friction, the seed.
@@ -183,6 +184,9 @@ TEST(StudyJson, AReplicatedStudyReportsMeansAndStandardErrorsOverSeeds) {
   fake_pass(root / "out/points/T1-seed-2", t1[1], 81.0, -510.0, soilbin::study_scene(s, s.points[0].scene, 0.3, 2));
   fake_pass(root / "out/points/T2", t2[0], 70.0, -400.0, soilbin::study_scene(s, s.points[1].scene, 0.3, 1));
   fake_pass(root / "out/points/T2-seed-2", t2[1], 71.0, -410.0, soilbin::study_scene(s, s.points[1].scene, 0.3, 2));
+  // T3 lies 10 N above T2 on average, but 50 N above on seed 1 and 30 N below on seed 2.
+  fake_pass(root / "out/points/T3", 2950.0, 70.0, -400.0, soilbin::study_scene(s, s.points[2].scene, 0.3, 1));
+  fake_pass(root / "out/points/T3-seed-2", 2930.0, 71.0, -410.0, soilbin::study_scene(s, s.points[2].scene, 0.3, 2));
   run_collect(root / "out", file.string());
   const nlohmann::json j = nlohmann::json::parse(slurp(root / "out/study.json"));
   const std::string md = slurp(root / "out/report.md");
@@ -207,6 +211,13 @@ TEST(StudyJson, AReplicatedStudyReportsMeansAndStandardErrorsOverSeeds) {
     EXPECT_EQ(std::stod(m[2]), std::round(se));
   }
   EXPECT_NE(md.find("particles.kn = 3"), std::string::npos) << "the protocol's [set] is in the report";
+  // The ranking says which neighbours the seeds cannot tell apart (their paired difference),
+  // and only those: T1 lies 1050 and 1170 N above T3.
+  EXPECT_NE(md.find("Ranking by draft: soilbin T2 < T3 < T1;"), std::string::npos) << md;
+  EXPECT_NE(md.find("The seeds do not tell T2 and T3 apart: T3 - T2 = 10.0 N, standard error 40.0 N over 2 paired seeds."),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("tell T3 and T1"), std::string::npos) << md;
   // A finished case of another scene is not taken for this one: change the protocol and the
   // collect refuses (the cases are stale), naming what is missing.
   {
