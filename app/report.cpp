@@ -333,6 +333,9 @@ void write_points_table(std::ostringstream& md, const Study& s, const std::vecto
        << f("%.0f", replicated_points[k].vertical.mean) << " | "
        << f("%.0f", replicated_points[k].lateral.mean) << " | " << f("%.0f", replicated_points[k].bonds_broken.mean) << " | " << points[k].particles << " | "
        << points[k].steps << " |\n";  // (no wall time: a study split into cases gives the same bytes)
+  if (std::any_of(replicated_points.begin(), replicated_points.end(), [](const ReplicatedPass& r) { return r.draft.n > 1; }))
+    md << "\nThe disturbed areas and the particle counts are those of the first seed's pass (its snapshots); the "
+          "forces and the bonds broken are means over the seeds.\n";
 }
 
 // One section of field figures (Figures 9 and 10): each point's images of `field` at its

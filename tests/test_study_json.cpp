@@ -218,6 +218,8 @@ TEST(StudyJson, AReplicatedStudyReportsMeansAndStandardErrorsOverSeeds) {
             std::string::npos)
       << md;
   EXPECT_EQ(md.find("tell T3 and T1"), std::string::npos) << md;
+  EXPECT_NE(md.find("The disturbed areas and the particle counts are those of the first seed's pass"), std::string::npos)
+      << "which pass the disturbed areas come from";
   // A finished case of another scene is not taken for this one: change the protocol and the
   // collect refuses (the cases are stale), naming what is missing.
   {
