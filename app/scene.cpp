@@ -46,7 +46,7 @@ void flatten(const toml::value& v, const std::string& prefix, std::vector<Resolv
 }
 
 // The settings that change how fast a pass runs, never what it computes (the motion is the
-// same to the bit: tests/test_neighbors.cpp, test_threads.cpp). They are left out of a case's
+// same to the bit: tests/test_neighbors.cpp, test_determinism.cpp). They are left out of a case's
 // identity, so that a study may change them without its finished cases going stale.
 bool speed_only(const std::string& key) {
   return key == "solver.skin" || key == "solver.partial_rebuilds" || key == "solver.threads";
