@@ -13,7 +13,7 @@
 namespace soilbin {
 
 int run_tool_command(const ToolOptions& o) {
-  const Scene scene = load_scene(o.scene);
+  const Scene scene = load_scene(o.scene, overlay_from_settings(o.settings), "--set");
   const PreparedTool tool = prepare_tool(scene);
   TriangleMesh placed = tool.mesh;
   placed.transform(Eigen::Matrix3d::Identity(), tool.model.start);

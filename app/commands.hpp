@@ -26,6 +26,7 @@ struct ToolOptions {
   std::string png;     // draw the tool here
   bool ascii = false;  // ASCII STL instead of binary
   bool json = false;
+  std::vector<std::string> settings;  // --set KEY=VALUE
 };
 
 int run_tool_command(const ToolOptions& options);

@@ -50,6 +50,8 @@ CLI::App* add_tool_command(CLI::App& app, soilbin::ToolOptions& tool) {
   tool_cmd->add_flag("--ascii", tool.ascii, "ASCII STL instead of binary");
   tool_cmd->add_option("--png", tool.png, "draw the tool (side view and a close-up of its point) into this PNG");
   tool_cmd->add_flag("--json", tool.json, "print the description as JSON on stdout");
+  tool_cmd->add_option("--set", tool.settings, "KEY=VALUE: set a scene key (repeatable), e.g. tool.shape.N=0.12")
+      ->allow_extra_args(false);
   return tool_cmd;
 }
 

@@ -107,3 +107,19 @@ TEST(SceneKeys, SceneCommandShowsEveryKeyWithItsOrigin) {
       EXPECT_TRUE(j.contains(k.path)) << k.path;
     }
 }
+
+// `soilbin tool --set` builds the tool of the scene with the settings over it: a thicker shank
+// meets more soil, and a key the reader does not know is refused.
+TEST(SceneKeys, ToolCommandTakesSettings) {
+  auto frontal_area = [](const std::string& settings) {
+    const fs::path out = fs::path(SOILBIN_TEST_OUT) / "tool_settings.json";
+    const std::string cmd = std::string(SOILBIN_EXE) + " tool " + SOILBIN_SCENES + "/paper/T2.toml --json " + settings +
+                            " > " + out.string();
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    return nlohmann::json::parse(slurp(out))["frontal_area"].get<double>();
+  };
+  const double base = frontal_area(""), thick = frontal_area("--set tool.shape.s=0.04");
+  EXPECT_NEAR(base, 0.01024, 1e-4);  // 102.4 cm2 (docs/fidelity.md)
+  EXPECT_GT(thick, base + 0.002) << "a 40 mm shank is wider than the 30 mm point below the surface";
+  EXPECT_NE(soilbin::testing::run_soilbin("tool " + std::string(SOILBIN_SCENES) + "/paper/T2.toml --set tool.shape.ss=0.04"), 0);
+}
