@@ -278,14 +278,14 @@ void draw_tools_figure(const Study& s, const std::string& root) {
                    (fs::path(root) / "fig1_tools.png").string());
 }
 
-// The difference b - a of two points' drafts over the seeds both were run on, seed by seed
-// (the beds are shared, so the difference is paired), with its standard error; n < 2: none.
-Replicates paired_difference(const ReplicatedPass& a, const ReplicatedPass& b) {
-  std::vector<double> differences;
-  for (std::size_t i = 0; i < a.seeds.size(); ++i)
-    for (std::size_t j = 0; j < b.seeds.size(); ++j)
-      if (a.seeds[i] == b.seeds[j]) differences.push_back(b.passes[j].draft_mean - a.passes[i].draft_mean);
-  return differences.size() < 2 ? Replicates{} : replicate_stats(differences);
+// Point b's draft less point a's, paired over the seeds both were run on.
+Replicates draft_difference(const ReplicatedPass& a, const ReplicatedPass& b) {
+  auto drafts = [](const ReplicatedPass& r) {
+    std::vector<double> out;
+    for (const PassResult& p : r.passes) out.push_back(p.draft_mean);
+    return out;
+  };
+  return paired_difference(a.seeds, drafts(a), b.seeds, drafts(b));
 }
 
 // The points ranked by draft: ours, the measurements', the paper's. Where two of ours that
@@ -311,7 +311,7 @@ void write_rankings(std::ostringstream& md, const Study& s, const std::vector<Re
   md << ".\n";
   const std::vector<std::size_t> order = order_by(ours);
   for (std::size_t r = 1; r < order.size(); ++r) {
-    const Replicates d = paired_difference(replicated_points[order[r - 1]], replicated_points[order[r]]);
+    const Replicates d = draft_difference(replicated_points[order[r - 1]], replicated_points[order[r]]);
     if (d.n >= 2 && d.mean < 2.0 * d.se)
       md << "\nThe seeds do not tell " << s.points[order[r - 1]].name << " and " << s.points[order[r]].name
          << " apart: " << s.points[order[r]].name << " - " << s.points[order[r - 1]].name << " = " << f("%.1f", d.mean)

@@ -98,11 +98,17 @@ std::vector<Group> group_cases(const SweepSpec& spec, const std::vector<SweepSet
     for (Group& g : groups) {
       if (settings[g.setting].factor < 0 || !where.count({g.scene, 0})) continue;
       const Group& base = groups[where.at({g.scene, 0})];
-      std::vector<double> diffs;
-      for (int k : g.cases)
-        for (int b : base.cases)
-          if (cases[b].seed == cases[k].seed) diffs.push_back(results[k].pass.draft_mean - results[b].pass.draft_mean);
-      g.effect = replicate_stats(diffs);
+      auto seeds_and_drafts = [&](const Group& of, std::vector<std::int64_t>& seeds, std::vector<double>& drafts) {
+        for (int k : of.cases) {
+          seeds.push_back(cases[k].seed);
+          drafts.push_back(results[k].pass.draft_mean);
+        }
+      };
+      std::vector<std::int64_t> base_seeds, seeds;
+      std::vector<double> base_drafts, drafts;
+      seeds_and_drafts(base, base_seeds, base_drafts);
+      seeds_and_drafts(g, seeds, drafts);
+      g.effect = paired_difference(base_seeds, base_drafts, seeds, drafts);
       g.has_effect = g.effect.n > 0;
     }
 

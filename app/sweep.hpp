@@ -66,6 +66,10 @@ struct Replicates {
   double mean = 0.0, sd = 0.0, se = 0.0;
 };
 Replicates replicate_stats(const std::vector<double>& values);
+// b - a seed by seed over the seeds both were run on (the beds are shared, so their noise
+// partly cancels), in b's order, with its statistics; values[k] belongs to seeds[k].
+Replicates paired_difference(const std::vector<std::int64_t>& seeds_a, const std::vector<double>& a,
+                             const std::vector<std::int64_t>& seeds_b, const std::vector<double>& b);
 
 struct SweepOptions {
   std::string file;

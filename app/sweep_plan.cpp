@@ -384,4 +384,13 @@ Replicates replicate_stats(const std::vector<double>& values) {
   return r;
 }
 
+Replicates paired_difference(const std::vector<std::int64_t>& seeds_a, const std::vector<double>& a,
+                             const std::vector<std::int64_t>& seeds_b, const std::vector<double>& b) {
+  std::vector<double> differences;
+  for (std::size_t j = 0; j < seeds_b.size(); ++j)  // in b's order
+    for (std::size_t i = 0; i < seeds_a.size(); ++i)
+      if (seeds_a[i] == seeds_b[j]) differences.push_back(b[j] - a[i]);
+  return replicate_stats(differences);
+}
+
 }  // namespace soilbin
