@@ -2,10 +2,11 @@
 // bed (particles inside or touching it are removed, as if it had cut its way there), then
 // moved at its speed while every stage is timed. Build the bed first with `soilbin bed`.
 //
-//   bench_tool SCENE.toml [--steps N] [--threads T] [--skin DIAMETERS] [--warm N]
+//   bench_tool SCENE.toml [--steps N] [--threads T] [--skin DIAMETERS] [--warm N] [--implicit 0|1]
 //
 // --warm N steps the tool untimed first, so that the disturbed zone behind it has grown, as
-// it has late in a pass.
+// it has late in a pass. --implicit 1 takes the dashpots on the new velocity
+// (damping.implicit), on the same cached bed.
 #include <omp.h>
 
 #include <algorithm>
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
   int vector = -1;    // the AVX2 pair kernel: 1 on, 0 off (scalar), -1 the default
   int reorder = -1;       // Model::reorder_every_steps (-1: the default)
   long warm = 20;         // untimed steps before the clock starts
+  int implicit = -1;      // Model::Damping::implicit_dashpots (-1: the scene's)
   for (int a = 2; a + 1 < argc; a += 2) {
     const std::string key = argv[a];
     if (key == "--steps") steps = std::atol(argv[a + 1]);
@@ -47,6 +49,7 @@ int main(int argc, char** argv) {
     if (key == "--vector") vector = std::atoi(argv[a + 1]);
     if (key == "--reorder") reorder = std::atoi(argv[a + 1]);
     if (key == "--warm") warm = std::atol(argv[a + 1]);
+    if (key == "--implicit") implicit = std::atoi(argv[a + 1]);
   }
   try {
     omp_set_num_threads(threads);
@@ -69,6 +72,7 @@ int main(int argc, char** argv) {
     if (refresh >= 0) model.partial_refresh = refresh;
     if (vector >= 0) model.vector_kernels = vector != 0;
     if (reorder >= 0) model.reorder_every_steps = reorder;
+    if (implicit >= 0) model.damping.implicit_dashpots = implicit != 0;
     choose_time_step(model, d, scene.run.dt_factor, scene.dt_requested);
     // Clock starts at 0 with the tool at its carved place.
     d.time = 0.0;

@@ -5,6 +5,7 @@ add_library(soilbin_sim STATIC
   bed_builder.cpp
   bonds.cpp
   checkpoint.cpp
+  dashpot_block.cpp
   pair_force.cpp
   pair_force_avx2.cpp
   contact_list.cpp

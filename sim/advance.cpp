@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/parallel.hpp"
+#include "sim/dashpot_block.hpp"
 #include "sim/gather.hpp"
 #include "sim/world.hpp"
 
@@ -30,6 +31,7 @@ void advance_particles(const Model& model, Data& d) {
   const double dt = model.dt;
   const double alpha = model.damping.local;
   const Vec3 g = model.gravity;
+  const bool implicit = model.damping.implicit_dashpots && model.damping.viscous > 0.0;
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
 #pragma omp parallel for schedule(static) if (n > parallel_threshold())
   for (std::ptrdiff_t k = 0; k < n; ++k) {
@@ -44,8 +46,16 @@ void advance_particles(const Model& model, Data& d) {
       // v(t + dt/2) = v(t - dt/2) + a(t) dt, with a from the damped force.
       const Vec3 f = alpha > 0.0 ? locally_damped(force, p.velocity[k], alpha) : force;
       const Vec3 t = alpha > 0.0 ? locally_damped(torque, p.spin[k], alpha) : torque;
-      p.velocity[k] += (p.inv_mass[k] * dt) * f;
-      p.spin[k] += (p.inv_inertia[k] * dt) * t;
+      if (implicit) {
+        Vec3 dv, dw;
+        implicit_increment(own_dashpots(model, d, static_cast<std::size_t>(k)), 1.0 / p.inv_mass[k],
+                           1.0 / p.inv_inertia[k], dt, f, t, dv, dw);
+        p.velocity[k] += dv;
+        p.spin[k] += dw;
+      } else {
+        p.velocity[k] += (p.inv_mass[k] * dt) * f;
+        p.spin[k] += (p.inv_inertia[k] * dt) * t;
+      }
       p.position[k] += dt * p.velocity[k];
     } else {
       // Prescribed motion (inverse mass 0): velocity and spin are what the user set.

@@ -27,6 +27,9 @@ struct Damping {
   // Whether the shear dashpot still acts while the contact slides (PFC's default dashpot
   // mode, "full shear") or not (ours: the spring sits on the Coulomb limit alone).
   bool shear_dashpot_while_sliding = false;
+  // Each particle's dashpots on its own new velocity (sim/dashpot_block.hpp) rather than on
+  // the lagged one: the step is then limited by the springs alone.
+  bool implicit_dashpots = false;
 };
 
 // Parallel bond (Potyondy & Cundall 2004).

@@ -103,7 +103,7 @@ TimeStepLimits time_step_limits(const Model& model, Data& d) {
     const double kr = m.k_turn[i] + missing * ks_self * p.radius[i] * p.radius[i];
     if (km > 0.0) out.estimate = std::min(out.estimate, std::sqrt(1.0 / (p.inv_mass[i] * km)));
     if (kr > 0.0) out.stable = std::min(out.stable, std::sqrt(1.0 / (p.inv_inertia[i] * kr)));
-    if (model.damping.viscous > 0.0) {
+    if (model.damping.viscous > 0.0 && !model.damping.implicit_dashpots) {
       const auto self = contact_dashpots(model, kn_self, ks_self, 2.0 * p.inv_mass[i],
                                          2.0 * rotation_arm(p, static_cast<Index>(i)));
       const double cm = m.c_move[i] + missing * self[0];

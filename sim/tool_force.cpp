@@ -6,7 +6,7 @@
 #include <algorithm>
 
 #include "core/parallel.hpp"
-#include "sim/contact_model.hpp"
+#include "sim/boundary_contact.hpp"
 #include "sim/springs.hpp"
 #include "sim/world.hpp"
 
@@ -35,10 +35,7 @@ void tool_contact(const Model& model, const ToolModel& tool, const Particles& p,
   const double overlap = r - c.distance;
   const double arm = r - 0.5 * overlap;
   const Vec3 v_rel = tool.velocity - (p.velocity[k] + p.spin[k].cross(arm * n_to_tool));
-  const LinearContact law = make_linear_contact(
-      in_series(p.kn[k], tool.kn), in_series(p.ks[k], tool.ks), std::min(p.friction[k], tool.friction), p.inv_mass[k],
-      shear_dashpot_inverse_mass(model.damping.shear_mass_with_rotation, p.inv_mass[k], r * r * p.inv_inertia[k]),
-      model.damping.viscous, model.damping.shear_dashpot_while_sliding);
+  const LinearContact law = boundary_contact(model.damping, p, k, tool.kn, tool.ks, tool.friction);
   Vec3 shear = previous_shear(old, static_cast<Index>(k), c.key());
   double fn = 0.0;
   const Vec3 f = linear_contact_force(law, n_to_tool, overlap, v_rel, model.dt, shear, fn);

@@ -2,7 +2,7 @@
 #include <cmath>
 
 #include "core/parallel.hpp"
-#include "sim/contact_model.hpp"
+#include "sim/boundary_contact.hpp"
 #include "sim/springs.hpp"
 #include "sim/world.hpp"
 
@@ -43,11 +43,7 @@ void compute_wall_forces(const Model& model, Data& d) {
     const Vec3 n = -wall.normal;  // from the particle towards the wall
     const double arm = p.radius[i] - 0.5 * overlap;
     const Vec3 v_rel = -(p.velocity[i] + p.spin[i].cross(arm * n));
-    const double r = p.radius[i];
-    const LinearContact law = make_linear_contact(
-        in_series(p.kn[i], wall.kn), in_series(p.ks[i], wall.ks), std::min(p.friction[i], wall.friction),
-        p.inv_mass[i], shear_dashpot_inverse_mass(model.damping.shear_mass_with_rotation, p.inv_mass[i], r * r * p.inv_inertia[i]),
-        model.damping.viscous, model.damping.shear_dashpot_while_sliding);
+    const LinearContact law = boundary_contact(model.damping, p, i, wall.kn, wall.ks, wall.friction);
     const Vec3 f = linear_contact_force(law, n, overlap, v_rel, model.dt, wc.shear[k], wc.normal_force[k]);
     out.force_on_i = f.cast<float>();
     out.torque_on_i = (arm * n.cross(f)).cast<float>();

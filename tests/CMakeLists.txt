@@ -12,6 +12,7 @@ add_executable(soilbin_tests
   test_pair_kernel.cpp
   test_checkpoint.cpp
   test_timestep.cpp
+  test_implicit_dashpots.cpp
   test_mesh_contact.cpp
   test_tool.cpp
   test_stl.cpp

@@ -1,0 +1,181 @@
+// The dashpots taken on each particle's own new velocity (damping.implicit): the block it
+// solves with is the dashpots' true response to the particle's own motion, the scheme keeps
+// the analytic restitution at a small step, and it stays stable where the lagged dashpot
+// does not, up to its own analytic limit.
+#include <gtest/gtest.h>
+
+#include "sim/dashpot_block.hpp"
+#include "sim/gather.hpp"
+#include "tests/helpers.hpp"
+
+using namespace soilbin;
+using namespace soilbin::testing;
+
+namespace {
+
+// Particle 0 of `d` under every force stage: its generalised force (force, torque).
+Vector6 own_force(const Model& m, Data d) {
+  update_neighbors(m, d);
+  pack_kinematics(d);
+  compute_pair_forces(m, d);
+  compute_wall_forces(m, d);
+  compute_tool_forces(m, d);
+  Vec3 f, t;
+  gathered_force(d, m.gravity, 0, f, t);
+  Vector6 out;
+  out << f, t;
+  return out;
+}
+
+// A sphere pressed into the floor and into two neighbours, every body moving and spinning.
+Data pressed_sphere(double friction) {
+  Data d;
+  const double r = 0.01;
+  d.particles.add(Vec3(0, 0, 0.0098), r, 2760, 1.1e4, 1.1e4, friction);
+  d.particles.add(Vec3(0.0195, 0.002, 0.0101), r, 2760, 1.1e4, 1.1e4, friction);
+  d.particles.add(Vec3(-0.004, 0.019, 0.008), r, 2760, 1.1e4, 1.1e4, friction);
+  d.particles.velocity = {Vec3(0.03, -0.02, 0.01), Vec3(-0.01, 0.02, 0.005), Vec3(0.0, 0.01, -0.02)};
+  d.particles.spin = {Vec3(1.0, -2.0, 0.5), Vec3(-0.5, 0.3, 2.0), Vec3(0.7, 0.2, -1.0)};
+  return d;
+}
+
+}  // namespace
+
+// The block is the Jacobian of the contact forces with respect to the particle's own velocity
+// and spin, taken here by finite differences of the force stages (the step so short that the
+// shear springs' own increment, ks dt v, is a millionth of the dashpots').
+TEST(ImplicitDashpots, TheBlockIsTheDashpotsResponseToTheParticlesOwnMotion) {
+  for (const double friction : {0.5, 0.0}) {  // sticking contacts, then sliding ones (no shear dashpot)
+    Model m = bare_model();
+    m.damping.viscous = 0.5;
+    m.walls.push_back(plane(Vec3::UnitZ(), 0.0, 1e9, friction));
+    m.dt = 1e-9;
+    const Data base = pressed_sphere(friction);
+    const Vector6 f0 = own_force(m, base);
+    Data at = base;  // the stages once more, in place: the block reads their state
+    update_neighbors(m, at);
+    pack_kinematics(at);
+    compute_pair_forces(m, at);
+    compute_wall_forces(m, at);
+    compute_tool_forces(m, at);
+    const Matrix6 block = own_dashpots(m, at, 0);
+    // Spin moves the contact points by its arm (0.01 m): 1 rad/s against 0.01 m/s.
+    for (int c = 0; c < 6; ++c) {
+      Data moved = base;
+      const double eps = c < 3 ? 1e-2 : 1.0;
+      if (c < 3)
+        moved.particles.velocity[0][c] += eps;
+      else
+        moved.particles.spin[0][c - 3] += eps;
+      const Vector6 column = (own_force(m, moved) - f0) / eps;
+      // (A symmetric positive block bounds each entry by its two diagonal ones.)
+      for (int r = 0; r < 6; ++r)
+        EXPECT_NEAR(-column[r], block(r, c), 1e-4 * std::sqrt(block(r, r) * block(c, c)) + 1e-9)
+            << "friction " << friction << " (" << r << ", " << c << ")";
+    }
+    // The block is symmetric and the shear dashpot's part vanishes while sliding.
+    EXPECT_LT((block - block.transpose()).norm(), 1e-12 * block.norm());
+    const double turning = block.bottomRightCorner<3, 3>().norm();
+    if (friction == 0.0)
+      EXPECT_LT(turning, 1e-12 * block.norm());
+    else
+      EXPECT_GT(turning, 1e-5 * block.norm());
+  }
+}
+
+// A sphere resting on the floor on its spring K and dashpot C = 2 beta sqrt(m K), as in
+// test_timestep.cpp. With the dashpot on the new velocity the recursion is
+// (m + dt C) z^2 - (2 m + dt C - dt^2 K) z + m = 0: stable while w dt < 2 (beta + sqrt(1 + beta^2)),
+// beyond the springs' own limit 2, where the lagged dashpot fails at 2 (sqrt(1 + beta^2) - beta).
+TEST(ImplicitDashpots, StableBeyondTheLaggedLimitUpToTheirOwn) {
+  const double r = 0.01, kn = 1.1e4, beta = 0.9;
+  const double mass = sphere_mass(r, 2760);
+  const double k = kn * 1e9 / (kn + 1e9);
+  const double w = std::sqrt(k / mass);
+  auto amplitude_growth = [&](double dt, bool implicit) {
+    Model m = bare_model();
+    m.gravity = Vec3(0, 0, -9.81);
+    m.damping.viscous = beta;
+    m.damping.implicit_dashpots = implicit;
+    m.walls.push_back(plane(Vec3::UnitZ(), 0.0, 1e9, 0.0));
+    m.dt = dt;
+    Data d;
+    const double rest = r - mass * 9.81 / k;
+    d.particles.add(Vec3(0, 0, rest), r, 2760, kn, kn, 0.0);
+    d.particles.velocity[0] = Vec3(0, 0, 1e-5);
+    double first = 0, last = 0;
+    for (int s = 0; s < 400; ++s) {
+      step(m, d);
+      const double off = std::abs(d.particles.position[0].z() - rest);
+      if (s < 10) first = std::max(first, off);
+      if (s >= 390) last = std::max(last, off);
+    }
+    return last / first;
+  };
+  const double lagged = 2.0 * (std::sqrt(1.0 + beta * beta) - beta) / w;
+  const double own = 2.0 * (beta + std::sqrt(1.0 + beta * beta)) / w;
+  EXPECT_GT(amplitude_growth(1.5 * lagged, false), 1.0);
+  EXPECT_LT(amplitude_growth(1.5 * lagged, true), 1.0);
+  EXPECT_LT(amplitude_growth(2.2 / w, true), 1.0);  // past the undamped spring's limit
+  EXPECT_LT(amplitude_growth(0.95 * own, true), 1.0);
+  EXPECT_GT(amplitude_growth(1.05 * own, true), 1.0);
+}
+
+// A head-on impact of two spheres keeps the analytic restitution exp(-pi b / sqrt(1 - b^2))
+// at a small step: the implicit dashpot is a first-order change that vanishes with dt.
+TEST(ImplicitDashpots, KeepTheAnalyticRestitutionAtASmallStep) {
+  const double r = 0.01, kn = 1.1e4, speed = 0.5;
+  for (const double beta : {0.1, 0.5}) {
+    Model m = bare_model();
+    m.damping.viscous = beta;
+    m.damping.implicit_dashpots = true;
+    Data d;
+    d.particles.add(Vec3(-r - 1e-4, 0, 0), r, 2760, kn, kn, 0.5);
+    d.particles.add(Vec3(r + 1e-4, 0, 0), r, 2760, kn, kn, 0.5);
+    d.particles.set_velocity(0, Vec3(speed, 0, 0));
+    d.particles.set_velocity(1, Vec3(-speed, 0, 0));
+    choose_time_step(m, d, 0.01, 0.0);
+    bool touched = false;
+    for (int s = 0; s < 1000000; ++s) {
+      step(m, d);
+      const double gap = d.particles.position[1].x() - d.particles.position[0].x() - 2 * r;
+      touched = touched || gap < 0.0;
+      if (touched && gap > 1e-4) break;  // in free flight again
+    }
+    const double e = std::exp(-kPi * beta / std::sqrt(1 - beta * beta));
+    const double v_after = d.particles.velocity[1].x() - d.particles.velocity[0].x();
+    EXPECT_NEAR(v_after / (2 * speed), e, 0.01 * e) << "beta " << beta;
+  }
+}
+
+// The time step: with implicit dashpots the dashpots no longer limit it.
+TEST(ImplicitDashpots, LiftTheDashpotsLimitOnTheTimeStep) {
+  Model m = bare_model();
+  m.damping.viscous = 0.5;
+  Data d;
+  d.particles.add(Vec3::Zero(), 0.01, 2760, 1.1e4, 1.1e4, 0.5);
+  EXPECT_THROW(choose_time_step(m, d, 0.4, 0.0), std::invalid_argument);
+  m.damping.implicit_dashpots = true;
+  const TimeStepLimits limits = time_step_limits(m, d);
+  EXPECT_GT(limits.dashpots, 1e299);
+  EXPECT_NEAR(limits.stable / limits.estimate, std::sqrt(0.4), 1e-12);  // the rotational spring's
+  EXPECT_NO_THROW(choose_time_step(m, d, 0.4, 0.0));
+}
+
+// The increment solves (M + dt D) dx = dt (force, torque) for a block with every coupling.
+TEST(ImplicitDashpots, TheIncrementSolvesTheImplicitSystem) {
+  Matrix6 g;
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 6; ++c) g(r, c) = std::sin(1.0 + 7.0 * r + 3.0 * c);
+  const Matrix6 own = 40.0 * g * g.transpose();  // symmetric, positive, every entry non-zero
+  const double mass = 0.0116, inertia = 4.6e-7, dt = 1e-4;
+  const Vec3 force(0.3, -1.2, 0.7), torque(2e-3, 1e-3, -4e-3);
+  Vec3 dv, dw;
+  implicit_increment(own, mass, inertia, dt, force, torque, dv, dw);
+  Matrix6 system = dt * own;
+  system.diagonal() += (Vector6() << mass, mass, mass, inertia, inertia, inertia).finished();
+  Vector6 x, b;
+  x << dv, dw;
+  b << dt * force, dt * torque;
+  EXPECT_LT((system * x - b).norm(), 1e-10 * b.norm());
+}
