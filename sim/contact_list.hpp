@@ -19,6 +19,13 @@ struct PairResult {
   Eigen::Vector3f torque_on_j = Eigen::Vector3f::Zero();
 };
 
+// What the implicit dashpots (sim/dashpot_block.hpp) read of a touching pair, written by the
+// pair kernels: the unit normal from i to j, the arms from each centre to the contact point,
+// the normal dashpot and the shear dashpot in effect this step.
+struct PairDashpot {
+  float nx, ny, nz, arm_i, arm_j, normal, shear, unused;
+};
+
 // How many interactions ahead the pair kernels prefetch their particles' data.
 constexpr std::ptrdiff_t kPrefetchDistance = 16;
 
@@ -47,6 +54,9 @@ struct PairList {
   std::vector<Vec3> shear;          // stored shear spring force acting on i
   std::vector<double> normal_force; // spring normal force this step (0 if not touching)
   std::vector<PairResult> result;
+  // Written by the pair kernels with implicit dashpots only (sized then; read where the pair
+  // touches: normal_force > 0). Not one of the arrays: recomputed every step, never carried.
+  std::vector<PairDashpot> dashpot;
   // Cached constants (derived; empty = to compute). Particles with the same properties share
   // a class, and a pair's law is law[class_i * law_classes + class_j]: a table that stays in
   // cache. With too many classes (a spread of sizes) law_classes is 0 and law is per pair.

@@ -2,6 +2,7 @@
 #include "sim/dashpot_block.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include <Eigen/LU>
 
@@ -53,34 +54,22 @@ struct DashpotSums {
   }
 };
 
-// The shear dashpot a contact has this step: none while it slides (its stored spring sits
-// on the Coulomb limit) unless the model keeps it then.
+// The shear dashpot a wall or tool contact has this step: none while it slides (its stored
+// spring sits on the Coulomb limit) unless the model keeps it then. (The pair kernels say so
+// for pairs: PairDashpot.)
 double shear_dashpot_now(const LinearContact& law, const Vec3& shear, double normal_spring) {
   const double limit = law.friction * normal_spring;
-  const double stored2 = shear.squaredNorm();
   // (Without friction every contact that moves sideways slides, its stored spring zero.)
-  const bool sliding = limit <= 0.0 || stored2 >= limit * limit * (1.0 - 1e-12);
+  const bool sliding = limit <= 0.0 || shear.squaredNorm() >= limit * limit * (1.0 - 1e-12);
   return sliding ? law.sliding_damping : law.shear_damping;
 }
 
-// A pair q in which particle k takes part (`as_i`: k is its i).
-void add_pair(DashpotSums& D, const Data& d, std::size_t k, Index q, bool as_i) {
-  const PairList& pairs = d.pairs;
-  if (!(pairs.normal_force[q] > 0.0)) return;  // apart (the kernel stored no spring), or bonded only: no dashpot
-  const Kinematics& a = d.kinematics[pairs.i[q]];
-  const Kinematics& b = d.kinematics[pairs.j[q]];
-  const Vec3 delta = b.position() - a.position();
-  const double reach = a.r + b.r;
-  const double dist2 = delta.squaredNorm();
-  if (!(dist2 < reach * reach)) return;
-  const double dist = std::sqrt(dist2);
-  const std::size_t law_index = pairs.law_classes
-                                    ? std::size_t{a.law_class} * pairs.law_classes + b.law_class
-                                    : static_cast<std::size_t>(q);
-  const LinearContact& law = pairs.law[law_index].contact;
-  const Vec3 n = (as_i ? 1.0 : -1.0) / dist * delta;
-  const double arm = d.kinematics[k].r - 0.5 * (reach - dist);
-  D.add(n, arm, law.normal_damping, shear_dashpot_now(law, pairs.shear[q], pairs.normal_force[q]));
+// A pair q in which particle k takes part (`as_i`: k is its i), as the kernel left it.
+inline void add_pair(DashpotSums& D, const PairList& pairs, Index q, bool as_i) {
+  if (!(pairs.normal_force[q] > 0.0)) return;  // apart, or bonded only: no dashpot
+  const PairDashpot& p = pairs.dashpot[q];
+  const double sign = as_i ? 1.0 : -1.0;
+  D.add(Vec3(sign * p.nx, sign * p.ny, sign * p.nz), as_i ? p.arm_i : p.arm_j, p.normal, p.shear);
 }
 
 }  // namespace
@@ -88,8 +77,10 @@ void add_pair(DashpotSums& D, const Data& d, std::size_t k, Index q, bool as_i) 
 Matrix6 own_dashpots(const Model& model, const Data& d, std::size_t k) {
   DashpotSums D;
   const PairIncidence& inc = d.pair_incidence;
-  for (Index e = inc.as_j_start[k]; e < inc.as_j_start[k + 1]; ++e) add_pair(D, d, k, inc.as_j[e], false);
-  for (Index q = inc.row_start[k]; q < inc.row_start[k + 1]; ++q) add_pair(D, d, k, q, true);
+  if (d.pairs.dashpot.size() != d.pairs.size())
+    throw std::logic_error("own_dashpots: the pair forces ran without implicit dashpots");
+  for (Index e = inc.as_j_start[k]; e < inc.as_j_start[k + 1]; ++e) add_pair(D, d.pairs, inc.as_j[e], false);
+  for (Index q = inc.row_start[k]; q < inc.row_start[k + 1]; ++q) add_pair(D, d.pairs, q, true);
 
   const Particles& p = d.particles;
   const double r = p.radius[k];

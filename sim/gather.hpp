@@ -39,7 +39,11 @@ constexpr std::ptrdiff_t kGatherAhead = 4;
 
 inline void prefetch_pairs_as_j(const Data& d, std::size_t p) {
   const PairIncidence& inc = d.pair_incidence;
-  for (Index e = inc.as_j_start[p]; e < inc.as_j_start[p + 1]; ++e) __builtin_prefetch(&d.pairs.result[inc.as_j[e]]);
+  const bool dashpots = !d.pairs.dashpot.empty();
+  for (Index e = inc.as_j_start[p]; e < inc.as_j_start[p + 1]; ++e) {
+    __builtin_prefetch(&d.pairs.result[inc.as_j[e]]);
+    if (dashpots) __builtin_prefetch(&d.pairs.dashpot[inc.as_j[e]]);
+  }
 }
 
 // Particle k's force and torque this step: its pairs, walls and tools, and its weight.

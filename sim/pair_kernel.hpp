@@ -20,6 +20,7 @@ struct PairKernel {
   Vec3* shear;
   double* normal_force;
   PairResult* result;
+  PairDashpot* dashpot;  // null unless the dashpots are implicit
   const PairLaw* law;
   std::uint32_t classes;  // PairList::law_classes
   BondList* bonds;
@@ -29,7 +30,7 @@ struct PairKernel {
   PairKernel(const Model& model, Data& d)
       : kin(d.kinematics.data()), i(d.pairs.i.data()), j(d.pairs.j.data()), bond(d.pairs.bond.data()),
         shear(d.pairs.shear.data()), normal_force(d.pairs.normal_force.data()), result(d.pairs.result.data()),
-        law(d.pairs.law.data()), classes(d.pairs.law_classes), bonds(&d.bonds), dt(model.dt),
+        dashpot(model.damping.implicit_dashpots ? d.pairs.dashpot.data() : nullptr), law(d.pairs.law.data()), classes(d.pairs.law_classes), bonds(&d.bonds), dt(model.dt),
         size(static_cast<std::ptrdiff_t>(d.pairs.size())) {}
 
   // Pair k's entry in the law table, from its particles' classes.
@@ -85,6 +86,11 @@ inline std::size_t pair_force(const PairKernel& c, std::ptrdiff_t k) {
   result.force_on_i = vec(out.force_on_i).cast<float>();
   result.torque_on_i = vec(out.torque_on_i).cast<float>();
   result.torque_on_j = vec(out.torque_on_j).cast<float>();
+  if (c.dashpot && touching)
+    c.dashpot[k] = PairDashpot{static_cast<float>(out.normal.x), static_cast<float>(out.normal.y),
+                               static_cast<float>(out.normal.z), static_cast<float>(out.arm_i),
+                               static_cast<float>(out.arm_j), static_cast<float>(law.contact.normal_damping),
+                               static_cast<float>(out.shear_dashpot), 0.0f};
   if (!bonded) return 0;
   if (!out.bond_holds) {
     c.bonds->intact[q] = 0;  // its load stays as it was at breakage

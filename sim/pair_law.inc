@@ -84,6 +84,7 @@ struct ContactForce {
   V3<L> force;  // on i: springs and dashpots
   V3<L> shear;  // the shear spring, to be stored
   L normal;     // the normal spring kn * overlap
+  L shear_dashpot;  // the shear dashpot's coefficient in effect (the sliding one while it slides)
 };
 
 // The linear contact (PFC's "linear" with full dashpots). n points from i to the other body,
@@ -106,7 +107,8 @@ template <class L>
   const V3<L> shear_dashpot = select(sliding, sliding_dashpot, c.shear_damping * vt);
   // Full normal dashpot: the total normal force may turn tensile at the end of an impact,
   // which is what gives the analytic restitution exp(-pi b / sqrt(1 - b^2)).
-  return {((c.normal_damping * vn - fn) * n + fs) + shear_dashpot, fs, fn};
+  return {((c.normal_damping * vn - fn) * n + fs) + shear_dashpot, fs, fn,
+          select(sliding, c.sliding_damping, c.shear_damping)};
 }
 
 // The beam of a parallel bond (BondBeam, sim/bond_beam.hpp), lane by lane.
@@ -167,6 +169,10 @@ struct PairOutput {
   V3<L> force_on_i, torque_on_i, torque_on_j;
   BondLoad<L> bond;
   M bond_holds;  // bonded and not broken this step: store `bond`; bonded and not holding: broken
+  // For the implicit dashpots (sim/dashpot_block.hpp), meaningful where touching: the unit
+  // normal from i to j, the arms to the contact point, the shear dashpot in effect.
+  V3<L> normal;
+  L arm_i, arm_j, shear_dashpot;
 };
 
 // The geometry of a pair, for the caller to tell which pairs need the law at all.
@@ -215,6 +221,10 @@ template <class L, class M, class StoredBond, class StoreHistory>
   out.force_on_i = f;
   out.torque_on_i = arm_i * n_cross_f + moment;
   out.torque_on_j = arm_j * n_cross_f - moment;
+  out.normal = n;
+  out.arm_i = arm_i;
+  out.arm_j = arm_j;
+  out.shear_dashpot = contact.shear_dashpot;
   return out;
 }
 

@@ -48,6 +48,7 @@ TEST(ImplicitDashpots, TheBlockIsTheDashpotsResponseToTheParticlesOwnMotion) {
   for (const double friction : {0.5, 0.0}) {  // sticking contacts, then sliding ones (no shear dashpot)
     Model m = bare_model();
     m.damping.viscous = 0.5;
+    m.damping.implicit_dashpots = true;  // the kernels then leave the pairs' dashpots for the block
     m.walls.push_back(plane(Vec3::UnitZ(), 0.0, 1e9, friction));
     m.dt = 1e-9;
     const Data base = pressed_sphere(friction);
@@ -59,6 +60,17 @@ TEST(ImplicitDashpots, TheBlockIsTheDashpotsResponseToTheParticlesOwnMotion) {
     compute_wall_forces(m, at);
     compute_tool_forces(m, at);
     const Matrix6 block = own_dashpots(m, at, 0);
+    {  // the scalar kernel leaves the pairs' dashpots as the vector one does
+      Model scalar = m;
+      scalar.vector_kernels = false;
+      Data again = base;
+      update_neighbors(scalar, again);
+      pack_kinematics(again);
+      compute_pair_forces(scalar, again);
+      compute_wall_forces(scalar, again);
+      compute_tool_forces(scalar, again);
+      EXPECT_EQ(own_dashpots(scalar, again, 0), block);
+    }
     // Spin moves the contact points by its arm (0.01 m): 1 rad/s against 0.01 m/s.
     for (int c = 0; c < 6; ++c) {
       Data moved = base;

@@ -59,8 +59,10 @@ bool same_pair_state(const Data& a, const Data& b) {
   const PairList& x = a.pairs;
   const PairList& y = b.pairs;
   if (x.size() != y.size()) return false;
+  if (x.dashpot.size() != y.dashpot.size()) return false;
   return same_bytes(x.shear, y.shear) && same_bytes(x.normal_force, y.normal_force) &&
-         std::memcmp(x.result.data(), y.result.data(), x.result.size() * sizeof(PairResult)) == 0;
+         std::memcmp(x.result.data(), y.result.data(), x.result.size() * sizeof(PairResult)) == 0 &&
+         std::memcmp(x.dashpot.data(), y.dashpot.data(), x.dashpot.size() * sizeof(PairDashpot)) == 0;
 }
 
 bool same_bond_state(const BondList& a, const BondList& b) {
@@ -135,5 +137,13 @@ TEST(PairKernel, VectorGivesTheScalarBytesWithPfcShearDashpots) {
   SmallBed bed = quick_small_bed(1500);
   bed.model.damping.shear_mass_with_rotation = false;
   bed.model.damping.shear_dashpot_while_sliding = true;
+  expect_same_bytes(std::move(bed), 0);
+}
+
+TEST(PairKernel, VectorGivesTheScalarBytesWithImplicitDashpots) {
+  // The kernels then also leave each touching pair's normal, arms and dashpots for the advance.
+  if (!pair_forces_avx2_available()) GTEST_SKIP() << "this CPU has no AVX2";
+  SmallBed bed = quick_small_bed(1500);
+  bed.model.damping.implicit_dashpots = true;
   expect_same_bytes(std::move(bed), 0);
 }
