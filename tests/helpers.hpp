@@ -1,5 +1,6 @@
 #pragma once
 // Small scenes built directly in code for the analytic tests.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -74,5 +75,31 @@ inline std::vector<std::string> differing_arrays(const Data& a, const Data& b) {
 }
 
 inline double sphere_mass(double r, double density) { return density * 4.0 / 3.0 * kPi * r * r * r; }
+
+// A sphere (r 0.01 m, 2760 kg/m3, spring kn) resting on a frictionless floor under gravity,
+// nudged by `kick` m/s, stepped 400 times at `dt`: its oscillation about the rest overlap over
+// the last ten steps against the first ten (below 1: it dies; above: it grows). Its mode is the
+// spring kn in series with the floor's 1e9 and the normal dashpot of critical ratio `beta`.
+inline double resting_sphere_growth(double kn, double beta, double dt, bool implicit_dashpots, double kick) {
+  const double r = 0.01, mass = sphere_mass(r, 2760), k = kn * 1e9 / (kn + 1e9);
+  Model m = bare_model();
+  m.gravity = Vec3(0, 0, -9.81);
+  m.damping.viscous = beta;
+  m.damping.implicit_dashpots = implicit_dashpots;
+  m.walls.push_back(plane(Vec3::UnitZ(), 0.0, 1e9, 0.0));
+  m.dt = dt;
+  Data d;
+  const double rest = r - mass * 9.81 / k;
+  d.particles.add(Vec3(0, 0, rest), r, 2760, kn, kn, 0.0);
+  d.particles.velocity[0] = Vec3(0, 0, kick);
+  double first = 0, last = 0;
+  for (int s = 0; s < 400; ++s) {
+    step(m, d);
+    const double off = std::abs(d.particles.position[0].z() - rest);
+    if (s < 10) first = std::max(first, off);
+    if (s >= 390) last = std::max(last, off);
+  }
+  return last / first;
+}
 
 }  // namespace soilbin::testing

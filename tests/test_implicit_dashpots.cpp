@@ -104,26 +104,7 @@ TEST(ImplicitDashpots, StableBeyondTheLaggedLimitUpToTheirOwn) {
   const double mass = sphere_mass(r, 2760);
   const double k = kn * 1e9 / (kn + 1e9);
   const double w = std::sqrt(k / mass);
-  auto amplitude_growth = [&](double dt, bool implicit) {
-    Model m = bare_model();
-    m.gravity = Vec3(0, 0, -9.81);
-    m.damping.viscous = beta;
-    m.damping.implicit_dashpots = implicit;
-    m.walls.push_back(plane(Vec3::UnitZ(), 0.0, 1e9, 0.0));
-    m.dt = dt;
-    Data d;
-    const double rest = r - mass * 9.81 / k;
-    d.particles.add(Vec3(0, 0, rest), r, 2760, kn, kn, 0.0);
-    d.particles.velocity[0] = Vec3(0, 0, 1e-5);
-    double first = 0, last = 0;
-    for (int s = 0; s < 400; ++s) {
-      step(m, d);
-      const double off = std::abs(d.particles.position[0].z() - rest);
-      if (s < 10) first = std::max(first, off);
-      if (s >= 390) last = std::max(last, off);
-    }
-    return last / first;
-  };
+  auto amplitude_growth = [&](double dt, bool implicit) { return resting_sphere_growth(kn, beta, dt, implicit, 1e-5); };
   const double lagged = 2.0 * (std::sqrt(1.0 + beta * beta) - beta) / w;
   const double own = 2.0 * (beta + std::sqrt(1.0 + beta * beta)) / w;
   EXPECT_GT(amplitude_growth(1.5 * lagged, false), 1.0);

@@ -59,25 +59,8 @@ TEST(TimeStep, ADashpotStepsStablyBelowItsAnalyticLimitOnly) {
   const double k = kn * 1e9 / (kn + 1e9);
   const double w = std::sqrt(k / mass);
   const double critical = 2.0 * (std::sqrt(1.0 + beta * beta) - beta) / w;
-  auto amplitude_growth = [&](double dt) {
-    Model m = bare_model();
-    m.gravity = Vec3(0, 0, -9.81);
-    m.damping.viscous = beta;
-    m.walls.push_back(plane(Vec3::UnitZ(), 0.0, 1e9, 0.0));
-    m.dt = dt;
-    Data d;
-    const double rest = r - mass * 9.81 / k;
-    d.particles.add(Vec3(0, 0, rest), r, 2760, kn, kn, 0.0);
-    d.particles.velocity[0] = Vec3(0, 0, 1e-4);  // 1e-4 m/s: far below what would lift it off
-    double first = 0, last = 0;
-    for (int s = 0; s < 400; ++s) {
-      step(m, d);
-      const double off = std::abs(d.particles.position[0].z() - rest);
-      if (s < 10) first = std::max(first, off);
-      if (s >= 390) last = std::max(last, off);
-    }
-    return last / first;
-  };
+  // 1e-4 m/s: far below what would lift it off
+  auto amplitude_growth = [&](double dt) { return resting_sphere_growth(kn, beta, dt, false, 1e-4); };
   EXPECT_LT(amplitude_growth(0.95 * critical), 1.0);
   EXPECT_GT(amplitude_growth(1.05 * critical), 1.0);
   // The limit the time step is held to lies below it (it allows for coupled neighbours).
