@@ -30,7 +30,8 @@ struct PairKernel {
   PairKernel(const Model& model, Data& d)
       : kin(d.kinematics.data()), i(d.pairs.i.data()), j(d.pairs.j.data()), bond(d.pairs.bond.data()),
         shear(d.pairs.shear.data()), normal_force(d.pairs.normal_force.data()), result(d.pairs.result.data()),
-        dashpot(model.damping.implicit_dashpots ? d.pairs.dashpot.data() : nullptr), law(d.pairs.law.data()), classes(d.pairs.law_classes), bonds(&d.bonds), dt(model.dt),
+        dashpot(model.damping.implicit_dashpots ? d.pairs.dashpot.data() : nullptr), law(d.pairs.law.data()),
+        classes(d.pairs.law_classes), bonds(&d.bonds), dt(model.dt),
         size(static_cast<std::ptrdiff_t>(d.pairs.size())) {}
 
   // Pair k's entry in the law table, from its particles' classes.
