@@ -1,58 +1,15 @@
 // The viscous dashpots' hold on a particle's own velocity and spin (sim/dashpot_block.hpp).
 #include "sim/dashpot_block.hpp"
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
-
-#include <Eigen/LU>
 
 #include "sim/boundary_contact.hpp"
 
 namespace soilbin {
 
 namespace {
-
-// The block summed over contacts, in the few sums it is made of. For one contact (n from the
-// particle to the other body, `arm` from the particle's centre to the contact point) the
-// contact's velocity relative to the particle is u = -(v + w x arm n) + (the other body's
-// part), and its dashpot force on the particle C u, C = cn n n^T + cs (I - n n^T). With
-// A = [I, -arm [n]x] (u = -A x + ...) the generalised force (force, torque) is A^T C u, and
-// the block A^T C A is [[cs I + (cn - cs) n n^T, -[arm cs n]x], [[arm cs n]x, arm^2 cs (I - n n^T)]].
-struct DashpotSums {
-  double move = 0.0, turn = 0.0;  // sum cs, sum arm^2 cs
-  double move_nn[6] = {}, turn_nn[6] = {};  // sum (cn - cs) n n^T, sum arm^2 cs n n^T (xx, yy, zz, xy, xz, yz)
-  Vec3 coupling = Vec3::Zero();   // sum arm cs n
-
-  void add(const Vec3& n, double arm, double cn, double cs) {
-    const double nn[6] = {n.x() * n.x(), n.y() * n.y(), n.z() * n.z(), n.x() * n.y(), n.x() * n.z(), n.y() * n.z()};
-    const double a = cn - cs, b = arm * arm * cs;
-    for (int c = 0; c < 6; ++c) {
-      move_nn[c] += a * nn[c];
-      turn_nn[c] += b * nn[c];
-    }
-    move += cs;
-    turn += b;
-    coupling += (arm * cs) * n;
-  }
-
-  Matrix6 block() const {
-    Matrix6 D;
-    auto symmetric = [](double iso, const double* m, double sign) {
-      Eigen::Matrix3d out;
-      out << iso + sign * m[0], sign * m[3], sign * m[4], sign * m[3], iso + sign * m[1], sign * m[5], sign * m[4],
-          sign * m[5], iso + sign * m[2];
-      return out;
-    };
-    const Vec3& s = coupling;
-    Eigen::Matrix3d cross_s;
-    cross_s << 0.0, -s.z(), s.y(), s.z(), 0.0, -s.x(), -s.y(), s.x(), 0.0;
-    D.topLeftCorner<3, 3>() = symmetric(move, move_nn, 1.0);
-    D.topRightCorner<3, 3>() = -cross_s;
-    D.bottomLeftCorner<3, 3>() = cross_s;
-    D.bottomRightCorner<3, 3>() = symmetric(turn, turn_nn, -1.0);
-    return D;
-  }
-};
 
 // The shear dashpot a wall or tool contact has this step: none while it slides (its stored
 // spring sits on the Coulomb limit) unless the model keeps it then. (The pair kernels say so
@@ -65,7 +22,7 @@ double shear_dashpot_now(const LinearContact& law, const Vec3& shear, double nor
 }
 
 // A pair q in which particle k takes part (`as_i`: k is its i), as the kernel left it.
-inline void add_pair(DashpotSums& D, const PairList& pairs, Index q, bool as_i) {
+inline void add_pair(DashpotBlock& D, const PairList& pairs, Index q, bool as_i) {
   if (!(pairs.normal_force[q] > 0.0)) return;  // apart, or bonded only: no dashpot
   const PairDashpot& p = pairs.dashpot[q];
   const double sign = as_i ? 1.0 : -1.0;
@@ -74,8 +31,26 @@ inline void add_pair(DashpotSums& D, const PairList& pairs, Index q, bool as_i) 
 
 }  // namespace
 
-Matrix6 own_dashpots(const Model& model, const Data& d, std::size_t k) {
-  DashpotSums D;
+Matrix6 DashpotBlock::matrix() const {
+  Matrix6 D;
+  auto symmetric = [](double iso, const double* m, double sign) {
+    Eigen::Matrix3d out;
+    out << iso + sign * m[0], sign * m[3], sign * m[4], sign * m[3], iso + sign * m[1], sign * m[5], sign * m[4],
+        sign * m[5], iso + sign * m[2];
+    return out;
+  };
+  const Vec3& s = coupling;
+  Eigen::Matrix3d cross_s;
+  cross_s << 0.0, -s.z(), s.y(), s.z(), 0.0, -s.x(), -s.y(), s.x(), 0.0;
+  D.topLeftCorner<3, 3>() = symmetric(move, move_nn, 1.0);
+  D.topRightCorner<3, 3>() = -cross_s;
+  D.bottomLeftCorner<3, 3>() = cross_s;
+  D.bottomRightCorner<3, 3>() = symmetric(turn, turn_nn, -1.0);
+  return D;
+}
+
+DashpotBlock own_dashpots(const Model& model, const Data& d, std::size_t k) {
+  DashpotBlock D;
   const PairIncidence& inc = d.pair_incidence;
   if (d.pairs.dashpot.size() != d.pairs.size())
     throw std::logic_error("own_dashpots: the pair forces ran without implicit dashpots");
@@ -106,23 +81,55 @@ Matrix6 own_dashpots(const Model& model, const Data& d, std::size_t k) {
                   shear_dashpot_now(law, tool.shear[e], tool.normal_force[e]));
     }
   }
-  return D.block();
+  return D;
 }
 
-void implicit_increment(const Matrix6& own, double mass, double inertia, double dt, const Vec3& force,
+namespace {
+
+// A symmetric 3x3 matrix as (xx, yy, zz, xy, xz, yz), and its inverse by cofactors.
+using Sym3 = std::array<double, 6>;
+
+inline Sym3 inverse(const Sym3& a) {
+  const double c00 = a[1] * a[2] - a[5] * a[5], c01 = a[4] * a[5] - a[3] * a[2], c02 = a[3] * a[5] - a[4] * a[1];
+  const double inv_det = 1.0 / (a[0] * c00 + a[3] * c01 + a[4] * c02);
+  return {c00 * inv_det, (a[0] * a[2] - a[4] * a[4]) * inv_det, (a[0] * a[1] - a[3] * a[3]) * inv_det,
+          c01 * inv_det, c02 * inv_det, (a[3] * a[4] - a[0] * a[5]) * inv_det};
+}
+
+inline Vec3 times(const Sym3& a, const Vec3& v) {
+  return {a[0] * v.x() + a[3] * v.y() + a[4] * v.z(), a[3] * v.x() + a[1] * v.y() + a[5] * v.z(),
+          a[4] * v.x() + a[5] * v.y() + a[2] * v.z()};
+}
+
+}  // namespace
+
+void implicit_increment(const DashpotBlock& own, double mass, double inertia, double dt, const Vec3& force,
                         const Vec3& torque, Vec3& dv, Vec3& dw) {
-  // By the Schur complement of the translation block: two 3x3 inverses by cofactors, whose
-  // work overlaps, where a 6x6 Cholesky chains six square roots and divisions (it took a
-  // quarter of the step).
-  const Eigen::Matrix3d move = dt * own.topLeftCorner<3, 3>() + mass * Eigen::Matrix3d::Identity();
-  const Eigen::Matrix3d turn = dt * own.bottomRightCorner<3, 3>() + inertia * Eigen::Matrix3d::Identity();
-  const Eigen::Matrix3d coupling = dt * own.topRightCorner<3, 3>();
-  const Eigen::Matrix3d move_inverse = move.inverse();
-  const Eigen::Matrix3d carried = move_inverse * coupling;  // move^-1 coupling
-  const Eigen::Matrix3d schur = turn - coupling.transpose() * carried;
+  // (M + dt D) by the Schur complement of its translation block, with the block's structure:
+  // both diagonal blocks symmetric, the coupling dt [s]x skew (s = the sums' coupling), so
+  // that [[T, -dt [s]x], [dt [s]x, R]] (dv, dw) = dt (force, torque).
+  Sym3 t, r;
+  for (int c = 0; c < 6; ++c) {
+    t[c] = dt * own.move_nn[c];
+    r[c] = -dt * own.turn_nn[c];
+  }
+  for (int c = 0; c < 3; ++c) {
+    t[c] += mass + dt * own.move;
+    r[c] += inertia + dt * own.turn;
+  }
+  const Sym3 t_inverse = inverse(t);
+  const Vec3 s = dt * own.coupling;
+  // The top-right block is X = -[s]x; Y = T^-1 X column by column (X e_k = e_k x s).
+  const Vec3 y0 = times(t_inverse, Vec3(0.0, -s.z(), s.y()));
+  const Vec3 y1 = times(t_inverse, Vec3(s.z(), 0.0, -s.x()));
+  const Vec3 y2 = times(t_inverse, Vec3(-s.y(), s.x(), 0.0));
+  // The Schur complement R - X^T Y, symmetric.
+  const Vec3 z0 = s.cross(y0), z1 = s.cross(y1), z2 = s.cross(y2);  // the columns of X^T Y = [s]x Y
+  const Sym3 schur = {r[0] - z0.x(), r[1] - z1.y(), r[2] - z2.z(), r[3] - z1.x(), r[4] - z2.x(), r[5] - z2.y()};
   const Vec3 bt = dt * force, br = dt * torque;
-  dw = schur.inverse() * (br - carried.transpose() * bt);
-  dv = move_inverse * bt - carried * dw;
+  const Vec3 rhs(br.x() - y0.dot(bt), br.y() - y1.dot(bt), br.z() - y2.dot(bt));  // br - Y^T bt
+  dw = times(inverse(schur), rhs);
+  dv = times(t_inverse, bt) - (dw.x() * y0 + dw.y() * y1 + dw.z() * y2);
 }
 
 }  // namespace soilbin

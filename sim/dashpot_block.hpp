@@ -16,13 +16,38 @@ namespace soilbin {
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 
-// The hold of particle k's touching contacts (pairs, walls, tools) on its own velocity
-// (rows 0-2) and spin (rows 3-5) this step, after the forces were computed: each contact's
-// normal and shear dashpot (the shear one as the contact's slip leaves it) through its arm.
-Matrix6 own_dashpots(const Model& model, const Data& d, std::size_t k);
+// A particle's block, summed over its contacts in the few sums it is made of. For one contact
+// (n from the particle to the other body, `arm` from the particle's centre to the contact
+// point) the contact's velocity relative to the particle is u = -(v + w x arm n) + (the other
+// body's part), and its dashpot force on the particle C u, C = cn n n^T + cs (I - n n^T). With
+// A = [I, -arm [n]x] (u = -A x + ...) the generalised force (force, torque) is A^T C u, and the
+// block A^T C A is [[cs I + (cn - cs) n n^T, -[arm cs n]x], [[arm cs n]x, arm^2 cs (I - n n^T)]].
+struct DashpotBlock {
+  double move = 0.0, turn = 0.0;            // sum cs, sum arm^2 cs
+  double move_nn[6] = {}, turn_nn[6] = {};  // sum (cn - cs) n n^T, sum arm^2 cs n n^T (xx, yy, zz, xy, xz, yz)
+  Vec3 coupling = Vec3::Zero();             // sum arm cs n
+
+  void add(const Vec3& n, double arm, double cn, double cs) {
+    const double nn[6] = {n.x() * n.x(), n.y() * n.y(), n.z() * n.z(), n.x() * n.y(), n.x() * n.z(), n.y() * n.z()};
+    const double a = cn - cs, b = arm * arm * cs;
+    for (int c = 0; c < 6; ++c) {
+      move_nn[c] += a * nn[c];
+      turn_nn[c] += b * nn[c];
+    }
+    move += cs;
+    turn += b;
+    coupling += (arm * cs) * n;
+  }
+  Matrix6 matrix() const;  // rows and columns: velocity 0-2, spin 3-5
+};
+
+// The hold of particle k's touching contacts (pairs, walls, tools) on its own velocity and
+// spin this step, after the force stages ran with implicit dashpots: each contact's normal and
+// shear dashpot (the shear one as the contact's slip leaves it) through its arm.
+DashpotBlock own_dashpots(const Model& model, const Data& d, std::size_t k);
 
 // The velocity and spin increments that solve (M + dt D) dx = dt (force, torque).
-void implicit_increment(const Matrix6& own, double mass, double inertia, double dt, const Vec3& force,
+void implicit_increment(const DashpotBlock& own, double mass, double inertia, double dt, const Vec3& force,
                         const Vec3& torque, Vec3& dv, Vec3& dw);
 
 }  // namespace soilbin

@@ -59,7 +59,7 @@ TEST(ImplicitDashpots, TheBlockIsTheDashpotsResponseToTheParticlesOwnMotion) {
     compute_pair_forces(m, at);
     compute_wall_forces(m, at);
     compute_tool_forces(m, at);
-    const Matrix6 block = own_dashpots(m, at, 0);
+    const Matrix6 block = own_dashpots(m, at, 0).matrix();
     {  // the scalar kernel leaves the pairs' dashpots as the vector one does
       Model scalar = m;
       scalar.vector_kernels = false;
@@ -69,7 +69,7 @@ TEST(ImplicitDashpots, TheBlockIsTheDashpotsResponseToTheParticlesOwnMotion) {
       compute_pair_forces(scalar, again);
       compute_wall_forces(scalar, again);
       compute_tool_forces(scalar, again);
-      EXPECT_EQ(own_dashpots(scalar, again, 0), block);
+      EXPECT_EQ(own_dashpots(scalar, again, 0).matrix(), block);
     }
     // Spin moves the contact points by its arm (0.01 m): 1 rad/s against 0.01 m/s.
     for (int c = 0; c < 6; ++c) {
@@ -155,20 +155,25 @@ TEST(ImplicitDashpots, LiftTheDashpotsLimitOnTheTimeStep) {
   EXPECT_NO_THROW(choose_time_step(m, d, 0.4, 0.0));
 }
 
-// The increment solves (M + dt D) dx = dt (force, torque) for a block with every coupling.
+// The increment solves (M + dt D) dx = dt (force, torque) for a block with every coupling:
+// contacts all round but unbalanced, some sliding (no shear dashpot).
 TEST(ImplicitDashpots, TheIncrementSolvesTheImplicitSystem) {
-  Matrix6 g;
-  for (int r = 0; r < 6; ++r)
-    for (int c = 0; c < 6; ++c) g(r, c) = std::sin(1.0 + 7.0 * r + 3.0 * c);
-  const Matrix6 own = 40.0 * g * g.transpose();  // symmetric, positive, every entry non-zero
-  const double mass = 0.0116, inertia = 4.6e-7, dt = 1e-4;
+  DashpotBlock own;
+  for (int c = 0; c < 7; ++c) {
+    const Vec3 n = Vec3(std::sin(1.0 + 3.0 * c), std::cos(2.0 + 5.0 * c), 0.3 + std::sin(7.0 * c)).normalized();
+    own.add(n, 0.0099 - 1e-4 * c, 8.0 + c, c % 3 == 0 ? 0.0 : 4.0 + 0.5 * c);
+  }
+  const double mass = 0.0116, inertia = 4.6e-7;
   const Vec3 force(0.3, -1.2, 0.7), torque(2e-3, 1e-3, -4e-3);
-  Vec3 dv, dw;
-  implicit_increment(own, mass, inertia, dt, force, torque, dv, dw);
-  Matrix6 system = dt * own;
-  system.diagonal() += (Vector6() << mass, mass, mass, inertia, inertia, inertia).finished();
-  Vector6 x, b;
-  x << dv, dw;
-  b << dt * force, dt * torque;
-  EXPECT_LT((system * x - b).norm(), 1e-10 * b.norm());
+  for (const double dt : {1e-6, 1e-4, 1e-2}) {  // from the mass dominating to the dashpots dominating
+    Vec3 dv, dw;
+    implicit_increment(own, mass, inertia, dt, force, torque, dv, dw);
+    Matrix6 system = dt * own.matrix();
+    system.diagonal() += (Vector6() << mass, mass, mass, inertia, inertia, inertia).finished();
+    Vector6 x, b;
+    x << dv, dw;
+    b << dt * force, dt * torque;
+    EXPECT_LT((system * x - b).norm(), 1e-10 * b.norm()) << "dt " << dt;
+    EXPECT_GT(own.coupling.norm(), 1e-3);  // the coupling is there to be solved for
+  }
 }
