@@ -62,7 +62,8 @@ bool same_pair_state(const Data& a, const Data& b) {
   if (x.dashpot.size() != y.dashpot.size()) return false;
   return same_bytes(x.shear, y.shear) && same_bytes(x.normal_force, y.normal_force) &&
          std::memcmp(x.result.data(), y.result.data(), x.result.size() * sizeof(PairResult)) == 0 &&
-         std::memcmp(x.dashpot.data(), y.dashpot.data(), x.dashpot.size() * sizeof(PairDashpot)) == 0;
+         (x.dashpot.empty() ||  // (memcmp must not be given the null of an empty vector)
+          std::memcmp(x.dashpot.data(), y.dashpot.data(), x.dashpot.size() * sizeof(PairDashpot)) == 0);
 }
 
 bool same_bond_state(const BondList& a, const BondList& b) {
