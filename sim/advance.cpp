@@ -31,7 +31,7 @@ void advance_particles(const Model& model, Data& d) {
   const double dt = model.dt;
   const double alpha = model.damping.local;
   const Vec3 g = model.gravity;
-  const bool implicit = model.damping.implicit_dashpots && model.damping.viscous > 0.0;
+  const bool implicit = model.damping.dashpots_implicit();
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
 #pragma omp parallel for schedule(static) if (n > parallel_threshold())
   for (std::ptrdiff_t k = 0; k < n; ++k) {

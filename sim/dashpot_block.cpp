@@ -65,8 +65,7 @@ DashpotBlock own_dashpots(const Model& model, const Data& d, std::size_t k) {
     const double overlap = r - wall.distance(p.position[k]);
     if (!wall.enabled || overlap <= 0.0) continue;
     const LinearContact law = boundary_contact(model.damping, p, k, wall.kn, wall.ks, wall.friction);
-    D.add(-wall.normal, r - 0.5 * overlap, law.normal_damping,
-                shear_dashpot_now(law, wc.shear[e], wc.normal_force[e]));
+    D.add(-wall.normal, r - 0.5 * overlap, law.normal_damping, shear_dashpot_now(law, wc.shear[e], wc.normal_force[e]));
   }
   for (std::size_t t = 0; t < d.tools.size() && t < model.tools.size(); ++t) {
     const ToolState& tool = d.tools[t];
@@ -78,7 +77,7 @@ DashpotBlock own_dashpots(const Model& model, const Data& d, std::size_t k) {
       const ToolModel& tm = model.tools[t];
       const LinearContact law = boundary_contact(model.damping, p, k, tm.kn, tm.ks, tm.friction);
       D.add(to_point / distance, r - 0.5 * (r - distance), law.normal_damping,
-                  shear_dashpot_now(law, tool.shear[e], tool.normal_force[e]));
+            shear_dashpot_now(law, tool.shear[e], tool.normal_force[e]));
     }
   }
   return D;

@@ -30,6 +30,8 @@ struct Damping {
   // Each particle's dashpots on its own new velocity (sim/dashpot_block.hpp) rather than on
   // the lagged one: the step is then limited by the springs alone.
   bool implicit_dashpots = false;
+  // Whether there are viscous dashpots to take so (the stages ask this, not the flag alone).
+  bool dashpots_implicit() const { return implicit_dashpots && viscous > 0.0; }
 };
 
 // Parallel bond (Potyondy & Cundall 2004).

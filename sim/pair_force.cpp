@@ -82,7 +82,7 @@ void compute_pair_laws(const Model& model, Data& d) {
 }
 
 void compute_pair_forces(const Model& model, Data& d) {
-  if (model.damping.implicit_dashpots) d.pairs.dashpot.resize(d.pairs.size());
+  if (model.damping.dashpots_implicit()) d.pairs.dashpot.resize(d.pairs.size());
   const PairKernel kernel(model, d);
   // Fixed chunks (kPairChunk), each computed four pairs at a time where AVX2 is there.
   const std::ptrdiff_t m = kernel.size;

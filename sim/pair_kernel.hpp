@@ -30,7 +30,7 @@ struct PairKernel {
   PairKernel(const Model& model, Data& d)
       : kin(d.kinematics.data()), i(d.pairs.i.data()), j(d.pairs.j.data()), bond(d.pairs.bond.data()),
         shear(d.pairs.shear.data()), normal_force(d.pairs.normal_force.data()), result(d.pairs.result.data()),
-        dashpot(model.damping.implicit_dashpots ? d.pairs.dashpot.data() : nullptr), law(d.pairs.law.data()),
+        dashpot(model.damping.dashpots_implicit() ? d.pairs.dashpot.data() : nullptr), law(d.pairs.law.data()),
         classes(d.pairs.law_classes), bonds(&d.bonds), dt(model.dt),
         size(static_cast<std::ptrdiff_t>(d.pairs.size())) {}
 
