@@ -39,7 +39,14 @@ void advance_particles(const Model& model, Data& d) {
     // list: ask for them early, as the pair kernel does for its partners.
     if (k + kGatherAhead < n) prefetch_pairs_as_j(d, static_cast<std::size_t>(k + kGatherAhead));
     Vec3 force, torque;
-    gathered_force(d, g, static_cast<std::size_t>(k), force, torque);
+    DashpotBlock own;  // (the dashpots' hold on the particle's own motion, when implicit)
+    if (implicit) {
+      gathered_force(d, g, static_cast<std::size_t>(k), force, torque,
+                     [&](Index q, bool as_i) { add_pair_dashpot(own, d.pairs.dashpot[q], as_i); });
+      add_boundary_dashpots(model, d, static_cast<std::size_t>(k), own);
+    } else {
+      gathered_force(d, g, static_cast<std::size_t>(k), force, torque);
+    }
     p.force[k] = force;  // (kept: measurements and figures read them after the step)
     p.torque[k] = torque;
     if (p.inv_mass[k] > 0.0) {
@@ -48,7 +55,7 @@ void advance_particles(const Model& model, Data& d) {
       const Vec3 t = alpha > 0.0 ? locally_damped(torque, p.spin[k], alpha) : torque;
       if (implicit) {
         Vec3 dv, dw;
-        implicit_increment(own_dashpots(model, d, static_cast<std::size_t>(k)), 1.0 / p.inv_mass[k],
+        implicit_increment(own, 1.0 / p.inv_mass[k],
                            1.0 / p.inv_inertia[k], dt, f, t, dv, dw);
         p.velocity[k] += dv;
         p.spin[k] += dw;

@@ -19,11 +19,15 @@ struct PairResult {
   Eigen::Vector3f torque_on_j = Eigen::Vector3f::Zero();
 };
 
-// What the implicit dashpots (sim/dashpot_block.hpp) read of a touching pair, written by the
-// pair kernels: the unit normal from i to j, the arms from each centre to the contact point,
-// the normal dashpot and the shear dashpot in effect this step.
+// What the implicit dashpots (sim/dashpot_block.hpp) read of a pair, written by the pair
+// kernels: the unit normal from i to j, the arms from each centre to the contact point, the
+// normal dashpot and the shear dashpot in effect this step. All zero where the pair does not
+// touch, so that the advance sums every listed pair's record without a branch.
 struct PairDashpot {
-  float nx, ny, nz, arm_i, arm_j, normal, shear, unused;
+  float nx = 0.0f, ny = 0.0f, nz = 0.0f, arm_i = 0.0f, arm_j = 0.0f, normal = 0.0f, shear = 0.0f, unused = 0.0f;
+  bool zero() const {
+    return nx == 0.0f && ny == 0.0f && nz == 0.0f && arm_i == 0.0f && arm_j == 0.0f && normal == 0.0f && shear == 0.0f;
+  }
 };
 
 // How many interactions ahead the pair kernels prefetch their particles' data.

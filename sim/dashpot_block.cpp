@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "sim/boundary_contact.hpp"
+#include "sim/gather.hpp"
 
 namespace soilbin {
 
@@ -19,14 +20,6 @@ double shear_dashpot_now(const LinearContact& law, const Vec3& shear, double nor
   // (Without friction every contact that moves sideways slides, its stored spring zero.)
   const bool sliding = limit <= 0.0 || shear.squaredNorm() >= limit * limit * (1.0 - 1e-12);
   return sliding ? law.sliding_damping : law.shear_damping;
-}
-
-// A pair q in which particle k takes part (`as_i`: k is its i), as the kernel left it.
-inline void add_pair(DashpotBlock& D, const PairList& pairs, Index q, bool as_i) {
-  if (!(pairs.normal_force[q] > 0.0)) return;  // apart, or bonded only: no dashpot
-  const PairDashpot& p = pairs.dashpot[q];
-  const double sign = as_i ? 1.0 : -1.0;
-  D.add(Vec3(sign * p.nx, sign * p.ny, sign * p.nz), as_i ? p.arm_i : p.arm_j, p.normal, p.shear);
 }
 
 }  // namespace
@@ -49,14 +42,7 @@ Matrix6 DashpotBlock::matrix() const {
   return D;
 }
 
-DashpotBlock own_dashpots(const Model& model, const Data& d, std::size_t k) {
-  DashpotBlock D;
-  const PairIncidence& inc = d.pair_incidence;
-  if (d.pairs.dashpot.size() != d.pairs.size())
-    throw std::logic_error("own_dashpots: the pair forces ran without implicit dashpots");
-  for (Index e = inc.as_j_start[k]; e < inc.as_j_start[k + 1]; ++e) add_pair(D, d.pairs, inc.as_j[e], false);
-  for (Index q = inc.row_start[k]; q < inc.row_start[k + 1]; ++q) add_pair(D, d.pairs, q, true);
-
+void add_boundary_dashpots(const Model& model, const Data& d, std::size_t k, DashpotBlock& D) {
   const Particles& p = d.particles;
   const double r = p.radius[k];
   const WallContactList& wc = d.wall_contacts;
@@ -80,6 +66,16 @@ DashpotBlock own_dashpots(const Model& model, const Data& d, std::size_t k) {
             shear_dashpot_now(law, tool.shear[e], tool.normal_force[e]));
     }
   }
+}
+
+DashpotBlock own_dashpots(const Model& model, const Data& d, std::size_t k) {
+  if (d.pairs.dashpot.size() != d.pairs.size())
+    throw std::logic_error("own_dashpots: the pair forces ran without implicit dashpots");
+  DashpotBlock D;
+  Vec3 force, torque;
+  gathered_force(d, model.gravity, k, force, torque,
+                 [&](Index q, bool as_i) { add_pair_dashpot(D, d.pairs.dashpot[q], as_i); });
+  add_boundary_dashpots(model, d, k, D);
   return D;
 }
 

@@ -41,9 +41,20 @@ struct DashpotBlock {
   Matrix6 matrix() const;  // rows and columns: velocity 0-2, spin 3-5
 };
 
+// A pair's part of a particle's block, as the kernel left its record (all zero, and so no
+// part, where the pair does not touch). `as_i`: the particle is the pair's i.
+inline void add_pair_dashpot(DashpotBlock& D, const PairDashpot& p, bool as_i) {
+  const double sign = as_i ? 1.0 : -1.0;
+  D.add(Vec3(sign * p.nx, sign * p.ny, sign * p.nz), as_i ? p.arm_i : p.arm_j, p.normal, p.shear);
+}
+
+// The walls' and tools' part of particle k's block.
+void add_boundary_dashpots(const Model& model, const Data& d, std::size_t k, DashpotBlock& D);
+
 // The hold of particle k's touching contacts (pairs, walls, tools) on its own velocity and
 // spin this step, after the force stages ran with implicit dashpots: each contact's normal and
-// shear dashpot (the shear one as the contact's slip leaves it) through its arm.
+// shear dashpot (the shear one as the contact's slip leaves it) through its arm. (The advance
+// sums the pairs' part as it gathers the forces: sim/advance.cpp.)
 DashpotBlock own_dashpots(const Model& model, const Data& d, std::size_t k);
 
 // The velocity and spin increments that solve (M + dt D) dx = dt (force, torque).

@@ -288,18 +288,18 @@ inline void store_history(const PairKernel& c, const Block& k, const Lanes3& she
   }
 }
 
-// What the implicit dashpots read of the touching pairs (PairDashpot), lane by lane.
-inline void store_dashpots(const PairKernel& c, const Block& k, int touching_bits,
+// What the implicit dashpots read of the pairs (PairDashpot), lane by lane: all zero in a lane
+// that is bonded but not touching. (The lanes that are neither are pair_apart's.)
+inline void store_dashpots(const PairKernel& c, const Block& k, Mask4 touching, int active_bits,
                            const avx2_law::PairOutput<Lane4, Mask4>& out, Lane4 normal_damping) {
-  __m128 r0 = _mm256_cvtpd_ps(out.normal.x.v), r1 = _mm256_cvtpd_ps(out.normal.y.v);
-  __m128 r2 = _mm256_cvtpd_ps(out.normal.z.v), r3 = _mm256_cvtpd_ps(out.arm_i.v);
-  __m128 s0 = _mm256_cvtpd_ps(out.arm_j.v), s1 = _mm256_cvtpd_ps(normal_damping.v);
-  __m128 s2 = _mm256_cvtpd_ps(out.shear_dashpot.v), s3 = _mm_setzero_ps();
+  const auto field = [&](Lane4 x) { return _mm256_cvtpd_ps(_mm256_and_pd(x.v, touching.m)); };
+  __m128 r0 = field(out.normal.x), r1 = field(out.normal.y), r2 = field(out.normal.z), r3 = field(out.arm_i);
+  __m128 s0 = field(out.arm_j), s1 = field(normal_damping), s2 = field(out.shear_dashpot), s3 = _mm_setzero_ps();
   _MM_TRANSPOSE4_PS(r0, r1, r2, r3);  // lane by lane: nx ny nz arm_i
   _MM_TRANSPOSE4_PS(s0, s1, s2, s3);  // arm_j normal shear 0
   const __m128 first[4] = {r0, r1, r2, r3}, second[4] = {s0, s1, s2, s3};
   for (int l = 0; l < 4; ++l) {
-    if (!(touching_bits >> l & 1)) continue;
+    if (!(active_bits >> l & 1)) continue;
     float* slot = reinterpret_cast<float*>(c.dashpot + k.pair[l]);
     _mm_storeu_ps(slot, first[l]);
     _mm_storeu_ps(slot + 4, second[l]);
@@ -342,7 +342,7 @@ std::size_t pair_block(const PairKernel& c, const Block& k) {
       body_a, body_b, delta, reach, dist2, touching, lane_mask(bonded_bits), bonded_bits != 0, contact, beam, shear, stored_bond,
       [&](const Lanes3& shear_after, Lane4 normal_after) { store_history(c, k, shear_after, normal_after); }, Lane4(c.dt));
   store_results(c, k, touching_bits | bonded_bits, raw(out.force_on_i), raw(out.torque_on_i), raw(out.torque_on_j));
-  if (c.dashpot) store_dashpots(c, k, touching_bits, out, contact.normal_damping);
+  if (c.dashpot) store_dashpots(c, k, touching, touching_bits | bonded_bits, out, contact.normal_damping);
   return bonded_bits ? store_bonds(*c.bonds, bond, bonded_bits, bits(out.bond_holds), out.bond) : 0;
 }
 

@@ -40,8 +40,8 @@ struct PairKernel {
   }
 };
 
-// A pair that is apart: the shear spring is forgotten (as in PFC), and the result slot is
-// cleared only when needed (most listed pairs stay apart, and stay zero).
+// A pair that is apart: the shear spring is forgotten (as in PFC), and the result slot (and
+// the dashpot record) is cleared only when needed (most listed pairs stay apart, and stay zero).
 inline void pair_apart(const PairKernel& c, std::ptrdiff_t k) {
   c.shear[k].setZero();
   c.normal_force[k] = 0.0;
@@ -49,6 +49,7 @@ inline void pair_apart(const PairKernel& c, std::ptrdiff_t k) {
   if ((out.force_on_i.array() != 0.0f).any() || (out.torque_on_i.array() != 0.0f).any() ||
       (out.torque_on_j.array() != 0.0f).any())
     out = PairResult{};
+  if (c.dashpot && !c.dashpot[k].zero()) c.dashpot[k] = PairDashpot{};
 }
 
 // Pair k's force (the law of sim/pair_law.inc, one pair); returns 1 if its bond broke this step.
@@ -87,11 +88,12 @@ inline std::size_t pair_force(const PairKernel& c, std::ptrdiff_t k) {
   result.force_on_i = vec(out.force_on_i).cast<float>();
   result.torque_on_i = vec(out.torque_on_i).cast<float>();
   result.torque_on_j = vec(out.torque_on_j).cast<float>();
-  if (c.dashpot && touching)
-    c.dashpot[k] = PairDashpot{static_cast<float>(out.normal.x), static_cast<float>(out.normal.y),
-                               static_cast<float>(out.normal.z), static_cast<float>(out.arm_i),
-                               static_cast<float>(out.arm_j), static_cast<float>(law.contact.normal_damping),
-                               static_cast<float>(out.shear_dashpot), 0.0f};
+  if (c.dashpot)
+    c.dashpot[k] = !touching ? PairDashpot{}
+                             : PairDashpot{static_cast<float>(out.normal.x), static_cast<float>(out.normal.y),
+                                           static_cast<float>(out.normal.z), static_cast<float>(out.arm_i),
+                                           static_cast<float>(out.arm_j), static_cast<float>(law.contact.normal_damping),
+                                           static_cast<float>(out.shear_dashpot), 0.0f};
   if (!bonded) return 0;
   if (!out.bond_holds) {
     c.bonds->intact[q] = 0;  // its load stays as it was at breakage

@@ -33,6 +33,7 @@ void drive(Data& d, const std::vector<std::uint64_t>& ids, double lateral) {
 
 struct Coverage {
   std::size_t sliding = 0, stretched_bonds = 0;  // over all steps
+  std::size_t dashpot_records_amiss = 0;  // records not all zero apart, or zero in touch
   std::size_t tilted = 0;  // shear springs the next step turns by more than the law's series covers
 };
 
@@ -52,6 +53,8 @@ void count(const Data& d, Coverage& seen) {
     if (along * along >= 1e-4 * delta.squaredNorm() * pl.shear[k].squaredNorm() && along != 0.0) ++seen.tilted;
     const std::int32_t b = pl.bond[k];
     if (b >= 0 && d.bonds.intact[b] && fn == 0.0) ++seen.stretched_bonds;
+    // The advance sums every listed pair's record without asking whether it touches.
+    if (!pl.dashpot.empty() && (fn > 0.0) == pl.dashpot[k].zero()) ++seen.dashpot_records_amiss;
   }
 }
 
@@ -107,6 +110,7 @@ void expect_same_bytes(SmallBed bed, std::uint32_t expect_classes) {
   EXPECT_GT(seen.sliding, 100u) << "no contact slid: the Coulomb path is untested";
   EXPECT_GT(seen.stretched_bonds, 100u) << "no bond stretched apart: the gap path is untested";
   EXPECT_GT(seen.tilted, 10u) << "no spring tilted past the series: the square-root rotation is untested";
+  EXPECT_EQ(seen.dashpot_records_amiss, 0u) << "a dashpot record is not zero where its pair is apart, or zero in touch";
 }
 
 }  // namespace
