@@ -23,6 +23,9 @@ namespace {
 Model bed_model(const Model& model) {
   Model m = model;
   m.tools.clear();  // the bed does not depend on the tool that will cross it
+  // Nor on how the pass takes its dashpots: beds are made at their own step (bed.dt_factor)
+  // with the lagged ones, so that passes of either scheme start from the same cached bed.
+  m.damping.implicit_dashpots = false;
   return m;
 }
 

@@ -115,7 +115,8 @@ void read_damping(Table& top, Scene& s) {
   s.model.damping.shear_dashpot_while_sliding = damping.boolean("shear_while_sliding", s.model.damping.shear_dashpot_while_sliding,
       {"", "keep the shear dashpot while a contact slides (PFC's default dashpot mode, \"full shear\")"});
   s.model.damping.implicit_dashpots = damping.boolean("implicit", s.model.damping.implicit_dashpots,
-      {"", "each particle's dashpots on its own new velocity: the step is then limited by the springs alone (docs/physics.md)"});
+      {"", "the pass's dashpots on each particle's own new velocity: its step is then limited by the springs alone "
+          "(docs/physics.md); beds are made with the lagged ones"});
   damping.finish();
 }
 

@@ -145,6 +145,7 @@ TEST(Study, PointWithoutMeasurementIsRefused) {
 
 #include "app/bed_cache.hpp"
 #include "app/scene_tool.hpp"
+#include "tests/helpers.hpp"
 
 TEST(Scene, EveryBadSceneGetsItsMessage) {
   std::size_t checked = 0;
@@ -290,4 +291,24 @@ TEST(Scene, APathTooLongIsCannotOpen) {
   } catch (const SceneError& e) {
     EXPECT_TRUE(has(e.what(), "cannot open the file")) << e.what();
   }
+}
+
+// A bed is an input of the pass, made at its own step with the lagged dashpots: a pass with
+// implicit dashpots reads the very bed (the same cache file, the same bytes) a lagged one does.
+TEST(Scene, BedsAreMadeWithTheLaggedDashpotsWhateverThePassTakes) {
+  const std::string dir = (std::filesystem::temp_directory_path() / ("soilbin_beds_" + std::to_string(::getpid()))).string();
+  auto bed_of = [&](const char* implicit, const char* cache) {
+    const std::string text = std::string("[bin]\nlength = 0.12\nwidth = 0.12\nwall_height = 0.2\n[bed]\nheight = 0.06\nparticles = 110\n") +
+                             "[damping]\nviscous = 0.5\nimplicit = " + implicit + "\n[cache]\ndir = \"" + dir + "/" + cache + "\"\n";
+    const Scene scene = load_scene(write_temp(std::string("bed_") + cache + ".toml", text));
+    return obtain_bed(scene, scene.model, true, true);
+  };
+  const ObtainedBed lagged = bed_of("false", "lagged"), implicit = bed_of("true", "implicit");
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(std::filesystem::path(lagged.cache_file).filename(), std::filesystem::path(implicit.cache_file).filename());
+  ASSERT_GT(lagged.data.particles.size(), 50u);
+  ASSERT_EQ(lagged.data.particles.size(), implicit.data.particles.size());
+  EXPECT_GT(lagged.data.pairs.size(), lagged.data.particles.size()) << "a bed whose particles touch";
+  EXPECT_TRUE(soilbin::testing::same_bytes(lagged.data.particles.position, implicit.data.particles.position));
+  EXPECT_TRUE(soilbin::testing::same_bytes(lagged.data.particles.velocity, implicit.data.particles.velocity));
 }
