@@ -6,6 +6,7 @@ add_library(soilbin_sim STATIC
   bonds.cpp
   checkpoint.cpp
   dashpot_block.cpp
+  dashpot_solve_avx2.cpp
   pair_force.cpp
   pair_force_avx2.cpp
   contact_list.cpp

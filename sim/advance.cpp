@@ -1,6 +1,7 @@
 // The particles' advance over one step, in one pass over them: each particle's forces summed
 // (sim/gather.hpp), local (non-viscous) damping, and central-difference integration. One pass
 // instead of two keeps a particle's state in cache between the sum and the update.
+#include <algorithm>
 #include <cmath>
 
 #include "core/parallel.hpp"
@@ -24,14 +25,57 @@ inline Vec3 locally_damped(const Vec3& f, const Vec3& v, double alpha) {
   return out;
 }
 
+// The implicit dashpots' advance (docs/physics.md, "Implicit dashpots"): the particles in
+// groups of four, whose systems (M + dt D) dx = dt F are solved together (IncrementGroup).
+// The groups are fixed by the particles' order, so the bytes do not depend on the threads.
+void advance_with_implicit_dashpots(const Model& model, Data& d) {
+  Particles& p = d.particles;
+  const double dt = model.dt, alpha = model.damping.local;
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size()), groups = (n + 3) / 4;
+#pragma omp parallel for schedule(static) if (n > parallel_threshold())
+  for (std::ptrdiff_t group = 0; group < groups; ++group) {
+    IncrementGroup lanes;
+    const std::ptrdiff_t first = 4 * group;
+    const int count = static_cast<int>(std::min<std::ptrdiff_t>(4, n - first));
+    for (int l = 0; l < 4; ++l) {
+      if (l >= count) {  // past the last particle: a free unit mass, unloaded
+        lanes.set(l, DashpotBlock{}, 1.0, 1.0, Vec3::Zero(), Vec3::Zero());
+        continue;
+      }
+      const std::size_t k = static_cast<std::size_t>(first + l);
+      if (first + l + kGatherAhead < n) prefetch_pairs_as_j(d, k + kGatherAhead);
+      Vec3 force, torque;
+      DashpotBlock own;  // the dashpots' hold on the particle's own motion
+      gathered_force(d, model.gravity, k, force, torque,
+                     [&](Index q, bool as_i) { add_pair_dashpot(own, d.pairs.dashpot[q], as_i); });
+      add_boundary_dashpots(model, d, k, own);
+      p.force[k] = force;  // (kept: measurements and figures read them after the step)
+      p.torque[k] = torque;
+      const bool free = p.inv_mass[k] > 0.0;  // (prescribed motion otherwise: a unit mass, ignored)
+      const Vec3 f = alpha > 0.0 ? locally_damped(force, p.velocity[k], alpha) : force;
+      const Vec3 t = alpha > 0.0 ? locally_damped(torque, p.spin[k], alpha) : torque;
+      lanes.set(l, own, free ? 1.0 / p.inv_mass[k] : 1.0, free ? 1.0 / p.inv_inertia[k] : 1.0, f, t);
+    }
+    implicit_increments(lanes, dt, model.vector_kernels);
+    for (int l = 0; l < count; ++l) {
+      const std::size_t k = static_cast<std::size_t>(first + l);
+      if (p.inv_mass[k] > 0.0) {
+        p.velocity[k] += lanes.velocity_increment(l);
+        p.spin[k] += lanes.spin_increment(l);
+      }
+      p.position[k] += dt * p.velocity[k];
+    }
+  }
+}
+
 }  // namespace
 
 void advance_particles(const Model& model, Data& d) {
+  if (model.damping.dashpots_implicit()) return advance_with_implicit_dashpots(model, d);
   Particles& p = d.particles;
   const double dt = model.dt;
   const double alpha = model.damping.local;
   const Vec3 g = model.gravity;
-  const bool implicit = model.damping.dashpots_implicit();
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
 #pragma omp parallel for schedule(static) if (n > parallel_threshold())
   for (std::ptrdiff_t k = 0; k < n; ++k) {
@@ -39,35 +83,18 @@ void advance_particles(const Model& model, Data& d) {
     // list: ask for them early, as the pair kernel does for its partners.
     if (k + kGatherAhead < n) prefetch_pairs_as_j(d, static_cast<std::size_t>(k + kGatherAhead));
     Vec3 force, torque;
-    DashpotBlock own;  // (the dashpots' hold on the particle's own motion, when implicit)
-    if (implicit) {
-      gathered_force(d, g, static_cast<std::size_t>(k), force, torque,
-                     [&](Index q, bool as_i) { add_pair_dashpot(own, d.pairs.dashpot[q], as_i); });
-      add_boundary_dashpots(model, d, static_cast<std::size_t>(k), own);
-    } else {
-      gathered_force(d, g, static_cast<std::size_t>(k), force, torque);
-    }
+    gathered_force(d, g, static_cast<std::size_t>(k), force, torque);
     p.force[k] = force;  // (kept: measurements and figures read them after the step)
     p.torque[k] = torque;
     if (p.inv_mass[k] > 0.0) {
       // v(t + dt/2) = v(t - dt/2) + a(t) dt, with a from the damped force.
       const Vec3 f = alpha > 0.0 ? locally_damped(force, p.velocity[k], alpha) : force;
       const Vec3 t = alpha > 0.0 ? locally_damped(torque, p.spin[k], alpha) : torque;
-      if (implicit) {
-        Vec3 dv, dw;
-        implicit_increment(own, 1.0 / p.inv_mass[k],
-                           1.0 / p.inv_inertia[k], dt, f, t, dv, dw);
-        p.velocity[k] += dv;
-        p.spin[k] += dw;
-      } else {
-        p.velocity[k] += (p.inv_mass[k] * dt) * f;
-        p.spin[k] += (p.inv_inertia[k] * dt) * t;
-      }
-      p.position[k] += dt * p.velocity[k];
-    } else {
-      // Prescribed motion (inverse mass 0): velocity and spin are what the user set.
-      p.position[k] += dt * p.velocity[k];
+      p.velocity[k] += (p.inv_mass[k] * dt) * f;
+      p.spin[k] += (p.inv_inertia[k] * dt) * t;
     }
+    // (Prescribed motion, inverse mass 0: velocity and spin are what the user set.)
+    p.position[k] += dt * p.velocity[k];
   }
 }
 

@@ -1,7 +1,6 @@
 // The viscous dashpots' hold on a particle's own velocity and spin (sim/dashpot_block.hpp).
 #include "sim/dashpot_block.hpp"
 
-#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -79,52 +78,52 @@ DashpotBlock own_dashpots(const Model& model, const Data& d, std::size_t k) {
   return D;
 }
 
+#define SOILBIN_SOLVE_NAMESPACE scalar_solve
+#include "sim/dashpot_solve.inc"
+#undef SOILBIN_SOLVE_NAMESPACE
+
 namespace {
 
-// A symmetric 3x3 matrix as (xx, yy, zz, xy, xz, yz), and its inverse by cofactors.
-using Sym3 = std::array<double, 6>;
-
-inline Sym3 inverse(const Sym3& a) {
-  const double c00 = a[1] * a[2] - a[5] * a[5], c01 = a[4] * a[5] - a[3] * a[2], c02 = a[3] * a[5] - a[4] * a[1];
-  const double inv_det = 1.0 / (a[0] * c00 + a[3] * c01 + a[4] * c02);
-  return {c00 * inv_det, (a[0] * a[2] - a[4] * a[4]) * inv_det, (a[0] * a[1] - a[3] * a[3]) * inv_det,
-          c01 * inv_det, c02 * inv_det, (a[3] * a[4] - a[0] * a[5]) * inv_det};
-}
-
-inline Vec3 times(const Sym3& a, const Vec3& v) {
-  return {a[0] * v.x() + a[3] * v.y() + a[4] * v.z(), a[3] * v.x() + a[1] * v.y() + a[5] * v.z(),
-          a[4] * v.x() + a[5] * v.y() + a[2] * v.z()};
+scalar_solve::BlockLanes<double> block_lanes(const DashpotBlock& own) {
+  scalar_solve::BlockLanes<double> b;
+  b.move = own.move;
+  b.turn = own.turn;
+  for (int c = 0; c < 6; ++c) {
+    b.move_nn[c] = own.move_nn[c];
+    b.turn_nn[c] = own.turn_nn[c];
+  }
+  for (int c = 0; c < 3; ++c) b.coupling[c] = own.coupling[c];
+  return b;
 }
 
 }  // namespace
 
 void implicit_increment(const DashpotBlock& own, double mass, double inertia, double dt, const Vec3& force,
                         const Vec3& torque, Vec3& dv, Vec3& dw) {
-  // (M + dt D) by the Schur complement of its translation block, with the block's structure:
-  // both diagonal blocks symmetric, the coupling dt [s]x skew (s = the sums' coupling), so
-  // that [[T, -dt [s]x], [dt [s]x, R]] (dv, dw) = dt (force, torque).
-  Sym3 t, r;
-  for (int c = 0; c < 6; ++c) {
-    t[c] = dt * own.move_nn[c];
-    r[c] = -dt * own.turn_nn[c];
+  scalar_solve::Vec3Lanes<double> v, w;
+  scalar_solve::implicit_increment(block_lanes(own), mass, inertia, dt, {force.x(), force.y(), force.z()},
+                                   {torque.x(), torque.y(), torque.z()}, 0.0, 1.0, v, w);
+  dv = Vec3(v.x, v.y, v.z);
+  dw = Vec3(w.x, w.y, w.z);
+}
+
+void implicit_increments(IncrementGroup& g, double dt, bool vector) {
+  if (vector && implicit_increments_avx2_available()) return implicit_increments_avx2(g, dt);
+  for (int l = 0; l < 4; ++l) {
+    scalar_solve::BlockLanes<double> b;
+    b.move = g.move[l];
+    b.turn = g.turn[l];
+    for (int c = 0; c < 6; ++c) {
+      b.move_nn[c] = g.move_nn[c][l];
+      b.turn_nn[c] = g.turn_nn[c][l];
+    }
+    for (int c = 0; c < 3; ++c) b.coupling[c] = g.coupling[c][l];
+    scalar_solve::Vec3Lanes<double> v, w;
+    scalar_solve::implicit_increment(b, g.mass[l], g.inertia[l], dt, {g.force[0][l], g.force[1][l], g.force[2][l]},
+                                     {g.torque[0][l], g.torque[1][l], g.torque[2][l]}, 0.0, 1.0, v, w);
+    g.dv[0][l] = v.x, g.dv[1][l] = v.y, g.dv[2][l] = v.z;
+    g.dw[0][l] = w.x, g.dw[1][l] = w.y, g.dw[2][l] = w.z;
   }
-  for (int c = 0; c < 3; ++c) {
-    t[c] += mass + dt * own.move;
-    r[c] += inertia + dt * own.turn;
-  }
-  const Sym3 t_inverse = inverse(t);
-  const Vec3 s = dt * own.coupling;
-  // The top-right block is X = -[s]x; Y = T^-1 X column by column (X e_k = e_k x s).
-  const Vec3 y0 = times(t_inverse, Vec3(0.0, -s.z(), s.y()));
-  const Vec3 y1 = times(t_inverse, Vec3(s.z(), 0.0, -s.x()));
-  const Vec3 y2 = times(t_inverse, Vec3(-s.y(), s.x(), 0.0));
-  // The Schur complement R - X^T Y, symmetric.
-  const Vec3 z0 = s.cross(y0), z1 = s.cross(y1), z2 = s.cross(y2);  // the columns of X^T Y = [s]x Y
-  const Sym3 schur = {r[0] - z0.x(), r[1] - z1.y(), r[2] - z2.z(), r[3] - z1.x(), r[4] - z2.x(), r[5] - z2.y()};
-  const Vec3 bt = dt * force, br = dt * torque;
-  const Vec3 rhs(br.x() - y0.dot(bt), br.y() - y1.dot(bt), br.z() - y2.dot(bt));  // br - Y^T bt
-  dw = times(inverse(schur), rhs);
-  dv = times(t_inverse, bt) - (dw.x() * y0 + dw.y() * y1 + dw.z() * y2);
 }
 
 }  // namespace soilbin

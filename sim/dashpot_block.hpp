@@ -61,4 +61,34 @@ DashpotBlock own_dashpots(const Model& model, const Data& d, std::size_t k);
 void implicit_increment(const DashpotBlock& own, double mass, double inertia, double dt, const Vec3& force,
                         const Vec3& torque, Vec3& dv, Vec3& dw);
 
+// The same for four particles at once, lane l of every array particle l: the advance solves
+// them so, with AVX2 where the CPU has it (sim/dashpot_solve_avx2.cpp), one by one otherwise;
+// the same bytes either way, and the same as implicit_increment's.
+struct IncrementGroup {
+  alignas(32) double move[4], turn[4], move_nn[6][4], turn_nn[6][4], coupling[3][4];
+  alignas(32) double mass[4], inertia[4], force[3][4], torque[3][4];
+  alignas(32) double dv[3][4], dw[3][4];
+
+  void set(int lane, const DashpotBlock& own, double lane_mass, double lane_inertia, const Vec3& f, const Vec3& t) {
+    move[lane] = own.move;
+    turn[lane] = own.turn;
+    for (int c = 0; c < 6; ++c) {
+      move_nn[c][lane] = own.move_nn[c];
+      turn_nn[c][lane] = own.turn_nn[c];
+    }
+    for (int c = 0; c < 3; ++c) {
+      coupling[c][lane] = own.coupling[c];
+      force[c][lane] = f[c];
+      torque[c][lane] = t[c];
+    }
+    mass[lane] = lane_mass;
+    inertia[lane] = lane_inertia;
+  }
+  Vec3 velocity_increment(int lane) const { return {dv[0][lane], dv[1][lane], dv[2][lane]}; }
+  Vec3 spin_increment(int lane) const { return {dw[0][lane], dw[1][lane], dw[2][lane]}; }
+};
+void implicit_increments(IncrementGroup& group, double dt, bool vector);  // vector: AVX2 if the CPU has it
+bool implicit_increments_avx2_available();
+void implicit_increments_avx2(IncrementGroup& group, double dt);
+
 }  // namespace soilbin

@@ -39,8 +39,9 @@ inline void add_pairs(const PairIncidence& inc, const std::vector<PairResult>& r
 }  // namespace gather_detail
 
 // How many particles ahead the advance asks for the scattered results of the pairs in which
-// a particle is j.
-constexpr std::ptrdiff_t kGatherAhead = 4;
+// a particle is j. (2 to 16 gave the same with lagged dashpots; with implicit ones, whose
+// records are read too, 8 and 16 were 3-5 % faster than 4: docs/performance.md.)
+constexpr std::ptrdiff_t kGatherAhead = 8;
 
 inline void prefetch_pairs_as_j(const Data& d, std::size_t p) {
   const PairIncidence& inc = d.pair_incidence;

@@ -69,7 +69,7 @@ struct Model {
   int reorder_every_steps = 500;
   bool partial_rebuilds = true;    // rebuild only the rows near particles that used up their skin
   double partial_refresh = 0.25;   // ... refreshing every particle past this fraction of the trigger (0..1)
-  bool vector_kernels = true;      // the AVX2 pair kernel where the CPU has it (the same bytes as the scalar one)
+  bool vector_kernels = true;      // the AVX2 pair kernel and dashpot solve where the CPU has them (the scalar ones' bytes)
 };
 
 }  // namespace soilbin

@@ -4,6 +4,8 @@
 // does not, up to its own analytic limit.
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "sim/dashpot_block.hpp"
 #include "sim/gather.hpp"
 #include "tests/helpers.hpp"
@@ -175,5 +177,35 @@ TEST(ImplicitDashpots, TheIncrementSolvesTheImplicitSystem) {
     b << dt * force, dt * torque;
     EXPECT_LT((system * x - b).norm(), 1e-10 * b.norm()) << "dt " << dt;
     EXPECT_GT(own.coupling.norm(), 1e-3);  // the coupling is there to be solved for
+  }
+}
+
+// The advance solves four particles at once (IncrementGroup): each lane gives the one-particle
+// solve's bytes, with AVX2 and without, whatever the lane.
+TEST(ImplicitDashpots, FourAtOnceGiveEachParticlesOwnSolve) {
+  IncrementGroup group;
+  Vec3 dv[4], dw[4];
+  const double dt = 2e-5;
+  for (int l = 0; l < 4; ++l) {
+    DashpotBlock own;
+    for (int c = 0; c < 3 + 2 * l; ++c) {
+      const Vec3 n = Vec3(std::sin(1.0 + 3.0 * c + l), std::cos(2.0 + 5.0 * c), 0.3 + std::sin(7.0 * c - l)).normalized();
+      own.add(n, 0.0099 - 1e-4 * c, 8.0 + c + l, c % 3 == l % 2 ? 0.0 : 4.0 + 0.5 * c);
+    }
+    const double mass = 0.0116 * (1.0 + 0.1 * l), inertia = 4.6e-7 * (1.0 - 0.05 * l);
+    const Vec3 force(0.3 + l, -1.2, 0.7 * l), torque(2e-3, 1e-3 * l, -4e-3);
+    group.set(l, own, mass, inertia, force, torque);
+    implicit_increment(own, mass, inertia, dt, force, torque, dv[l], dw[l]);
+  }
+  for (const bool vector : {false, true}) {
+    if (vector && !implicit_increments_avx2_available()) continue;
+    IncrementGroup solved = group;
+    implicit_increments(solved, dt, vector);
+    for (int l = 0; l < 4; ++l) {
+      const Vec3 v = solved.velocity_increment(l), w = solved.spin_increment(l);
+      EXPECT_EQ(std::memcmp(v.data(), dv[l].data(), sizeof(Vec3)), 0) << "lane " << l << (vector ? ", AVX2" : "");
+      EXPECT_EQ(std::memcmp(w.data(), dw[l].data(), sizeof(Vec3)), 0) << "lane " << l << (vector ? ", AVX2" : "");
+      EXPECT_GT(dv[l].norm(), 0.0);
+    }
   }
 }
