@@ -45,9 +45,8 @@ void advance_with_implicit_dashpots(const Model& model, Data& d) {
       const std::size_t k = static_cast<std::size_t>(first + l);
       if (first + l + kGatherAhead < n) prefetch_pairs_as_j(d, k + kGatherAhead);
       Vec3 force, torque;
-      DashpotBlock own;  // the dashpots' hold on the particle's own motion
-      gathered_force(d, model.gravity, k, force, torque,
-                     [&](Index q, bool as_i) { add_pair_dashpot(own, d.pairs.dashpot[q], as_i); });
+      gathered_force(d, model.gravity, k, force, torque);
+      DashpotBlock own = pair_dashpots(d.pair_incidence, d.pairs.dashpot.data(), k);  // their hold on its own motion
       add_boundary_dashpots(model, d, k, own);
       p.force[k] = force;  // (kept: measurements and figures read them after the step)
       p.torque[k] = torque;

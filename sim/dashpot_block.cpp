@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "sim/boundary_contact.hpp"
-#include "sim/gather.hpp"
 
 namespace soilbin {
 
@@ -70,10 +69,7 @@ void add_boundary_dashpots(const Model& model, const Data& d, std::size_t k, Das
 DashpotBlock own_dashpots(const Model& model, const Data& d, std::size_t k) {
   if (d.pairs.dashpot.size() != d.pairs.size())
     throw std::logic_error("own_dashpots: the pair forces ran without implicit dashpots");
-  DashpotBlock D;
-  Vec3 force, torque;
-  gathered_force(d, model.gravity, k, force, torque,
-                 [&](Index q, bool as_i) { add_pair_dashpot(D, d.pairs.dashpot[q], as_i); });
+  DashpotBlock D = pair_dashpots(d.pair_incidence, d.pairs.dashpot.data(), k);
   add_boundary_dashpots(model, d, k, D);
   return D;
 }

@@ -41,11 +41,43 @@ struct DashpotBlock {
   Matrix6 matrix() const;  // rows and columns: velocity 0-2, spin 3-5
 };
 
-// A pair's part of a particle's block, as the kernel left its record (all zero, and so no
-// part, where the pair does not touch). `as_i`: the particle is the pair's i.
-inline void add_pair_dashpot(DashpotBlock& D, const PairDashpot& p, bool as_i) {
-  const double sign = as_i ? 1.0 : -1.0;
-  D.add(Vec3(sign * p.nx, sign * p.ny, sign * p.nz), as_i ? p.arm_i : p.arm_j, p.normal, p.shear);
+// The pairs' part of particle k's block, from the records the kernels left (all zero where a
+// pair does not touch): the sums of DashpotBlock::add in the same order, two at a time in SSE2
+// pairs of doubles held in registers.
+inline DashpotBlock pair_dashpots(const PairIncidence& inc, const PairDashpot* records, std::size_t k) {
+  using Two = double __attribute__((vector_size(16)));
+  Two mn0 = {}, mn1 = {}, mn2 = {}, tn0 = {}, tn1 = {}, tn2 = {}, move_turn = {}, cxy = {}, cz = {};
+  const auto add = [&](const PairDashpot& p, bool as_i) {
+    const double sign = as_i ? 1.0 : -1.0;
+    const double x = sign * p.nx, y = sign * p.ny, z = sign * p.nz;
+    const double arm = as_i ? p.arm_i : p.arm_j, cn = p.normal, cs = p.shear;
+    const double a = cn - cs, b = arm * arm * cs, arm_cs = arm * cs;
+    const Two xy = {x, y}, nn0 = xy * xy, nn1 = Two{z, x} * Two{z, y}, nn2 = xy * Two{z, z};
+    const Two aa = {a, a}, bb = {b, b};
+    mn0 += aa * nn0;
+    mn1 += aa * nn1;
+    mn2 += aa * nn2;
+    tn0 += bb * nn0;
+    tn1 += bb * nn1;
+    tn2 += bb * nn2;
+    move_turn += Two{cs, b};
+    cxy += Two{arm_cs, arm_cs} * xy;
+    cz += Two{arm_cs * z, 0.0};
+  };
+  for (Index e = inc.as_j_start[k]; e < inc.as_j_start[k + 1]; ++e) add(records[inc.as_j[e]], false);
+  for (Index q = inc.row_start[k]; q < inc.row_start[k + 1]; ++q) add(records[q], true);
+  DashpotBlock D;
+  const Two* sums[6] = {&mn0, &mn1, &mn2, &tn0, &tn1, &tn2};
+  for (int c = 0; c < 3; ++c) {
+    D.move_nn[2 * c] = (*sums[c])[0];
+    D.move_nn[2 * c + 1] = (*sums[c])[1];
+    D.turn_nn[2 * c] = (*sums[3 + c])[0];
+    D.turn_nn[2 * c + 1] = (*sums[3 + c])[1];
+  }
+  D.move = move_turn[0];
+  D.turn = move_turn[1];
+  D.coupling = Vec3(cxy[0], cxy[1], cz[0]);
+  return D;
 }
 
 // The walls' and tools' part of particle k's block.
@@ -53,8 +85,8 @@ void add_boundary_dashpots(const Model& model, const Data& d, std::size_t k, Das
 
 // The hold of particle k's touching contacts (pairs, walls, tools) on its own velocity and
 // spin this step, after the force stages ran with implicit dashpots: each contact's normal and
-// shear dashpot (the shear one as the contact's slip leaves it) through its arm. (The advance
-// sums the pairs' part as it gathers the forces: sim/advance.cpp.)
+// shear dashpot (the shear one as the contact's slip leaves it) through its arm: pair_dashpots,
+// then add_boundary_dashpots, as the advance sums them.
 DashpotBlock own_dashpots(const Model& model, const Data& d, std::size_t k);
 
 // The velocity and spin increments that solve (M + dt D) dx = dt (force, torque).

@@ -16,23 +16,18 @@ inline void add_rows(const Incidence& inc, const std::vector<PairResult>& result
   }
 }
 
-// A particle's pairs in list order: those in which it is j, then its own row. `each_pair(q,
-// as_i)` sees every pair as it is summed (the implicit dashpots read their records there).
-template <class EachPair>
+// A particle's pairs in list order: those in which it is j, then its own row.
 inline void add_pairs(const PairIncidence& inc, const std::vector<PairResult>& results, std::size_t p, Vec3& force,
-                      Vec3& torque, EachPair each_pair) {
+                      Vec3& torque) {
   for (Index e = inc.as_j_start[p]; e < inc.as_j_start[p + 1]; ++e) {
-    const Index q = inc.as_j[e];
-    const PairResult& r = results[q];
+    const PairResult& r = results[inc.as_j[e]];
     force -= r.force_on_i.cast<double>();
     torque += r.torque_on_j.cast<double>();
-    each_pair(q, false);
   }
-  for (Index q = inc.row_start[p]; q < inc.row_start[p + 1]; ++q) {
-    const PairResult& r = results[q];
+  for (Index k = inc.row_start[p]; k < inc.row_start[p + 1]; ++k) {
+    const PairResult& r = results[k];
     force += r.force_on_i.cast<double>();
     torque += r.torque_on_i.cast<double>();
-    each_pair(q, true);
   }
 }
 
@@ -53,21 +48,14 @@ inline void prefetch_pairs_as_j(const Data& d, std::size_t p) {
 }
 
 // Particle k's force and torque this step: its pairs, walls and tools, and its weight.
-// `each_pair` as in gather_detail::add_pairs.
-template <class EachPair>
-inline void gathered_force(const Data& d, const Vec3& gravity, std::size_t k, Vec3& force, Vec3& torque,
-                           EachPair each_pair) {
+inline void gathered_force(const Data& d, const Vec3& gravity, std::size_t k, Vec3& force, Vec3& torque) {
   force.setZero();
   torque.setZero();
-  gather_detail::add_pairs(d.pair_incidence, d.pairs.result, k, force, torque, each_pair);
+  gather_detail::add_pairs(d.pair_incidence, d.pairs.result, k, force, torque);
   gather_detail::add_rows(d.wall_incidence, d.wall_contacts.result, k, force, torque);
   for (const ToolState& tool : d.tools)
     if (!tool.incidence.offset.empty()) gather_detail::add_rows(tool.incidence, tool.result, k, force, torque);
   if (d.particles.inv_mass[k] > 0.0) force += gravity / d.particles.inv_mass[k];
-}
-
-inline void gathered_force(const Data& d, const Vec3& gravity, std::size_t k, Vec3& force, Vec3& torque) {
-  gathered_force(d, gravity, k, force, torque, [](Index, bool) {});
 }
 
 }  // namespace soilbin
