@@ -3,25 +3,16 @@
 // the operations of the scalar solve in the same order, without fused multiply-adds, and the
 // bytes are the same. Only this file's functions are compiled for AVX2 (the region between
 // the target pragmas), so the library still runs on any x86-64.
+#include "core/cpu.hpp"
 #include "sim/dashpot_block.hpp"
 
 #if defined(__x86_64__) && defined(__GNUC__)
 
 namespace soilbin {
-
-bool implicit_increments_avx2_available() {
-  static const bool available = __builtin_cpu_supports("avx2");
-  return available;
-}
-
+bool implicit_increments_avx2_available() { return cpu_has_avx2(); }
 }  // namespace soilbin
 
-#if defined(__clang__)
-#pragma clang attribute push(__attribute__((target("avx2"))), apply_to = function)
-#else
-#pragma GCC push_options
-#pragma GCC target("avx2")
-#endif
+#include "sim/avx2_begin.inc"
 
 namespace soilbin {
 
@@ -62,11 +53,7 @@ void implicit_increments_avx2(IncrementGroup& g, double dt) {
 
 }  // namespace soilbin
 
-#if defined(__clang__)
-#pragma clang attribute pop
-#else
-#pragma GCC pop_options
-#endif
+#include "sim/avx2_end.inc"
 
 #else  // no AVX2 solve in this build
 

@@ -8,26 +8,17 @@
 // still runs on any x86-64 and the shared inline code is compiled once, for the baseline.
 #include <cstddef>
 
+#include "core/cpu.hpp"
 #include "sim/pair_kernel.hpp"
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
 
 namespace soilbin {
-
-bool pair_forces_avx2_available() {
-  static const bool available = __builtin_cpu_supports("avx2");
-  return available;
-}
-
+bool pair_forces_avx2_available() { return cpu_has_avx2(); }
 }  // namespace soilbin
 
-#if defined(__clang__)
-#pragma clang attribute push(__attribute__((target("avx2"))), apply_to = function)
-#else
-#pragma GCC push_options
-#pragma GCC target("avx2")
-#endif
+#include "sim/avx2_begin.inc"
 
 namespace soilbin {
 
@@ -383,11 +374,7 @@ std::size_t pair_forces_avx2(const PairKernel& c, std::ptrdiff_t begin, std::ptr
 
 }  // namespace soilbin
 
-#if defined(__clang__)
-#pragma clang attribute pop
-#else
-#pragma GCC pop_options
-#endif
+#include "sim/avx2_end.inc"
 
 
 #else  // no AVX2 kernel in this build
