@@ -106,19 +106,13 @@ void implicit_increment(const DashpotBlock& own, double mass, double inertia, do
 void implicit_increments(IncrementGroup& g, double dt, bool vector) {
   if (vector && implicit_increments_avx2_available()) return implicit_increments_avx2(g, dt);
   for (int l = 0; l < 4; ++l) {
-    scalar_solve::BlockLanes<double> b;
-    b.move = g.move[l];
-    b.turn = g.turn[l];
-    for (int c = 0; c < 6; ++c) {
-      b.move_nn[c] = g.move_nn[c][l];
-      b.turn_nn[c] = g.turn_nn[c][l];
+    Vec3 dv, dw;
+    implicit_increment(g.block(l), g.mass[l], g.inertia[l], dt, Vec3(g.force[0][l], g.force[1][l], g.force[2][l]),
+                       Vec3(g.torque[0][l], g.torque[1][l], g.torque[2][l]), dv, dw);
+    for (int c = 0; c < 3; ++c) {
+      g.dv[c][l] = dv[c];
+      g.dw[c][l] = dw[c];
     }
-    for (int c = 0; c < 3; ++c) b.coupling[c] = g.coupling[c][l];
-    scalar_solve::Vec3Lanes<double> v, w;
-    scalar_solve::implicit_increment(b, g.mass[l], g.inertia[l], dt, {g.force[0][l], g.force[1][l], g.force[2][l]},
-                                     {g.torque[0][l], g.torque[1][l], g.torque[2][l]}, 0.0, 1.0, v, w);
-    g.dv[0][l] = v.x, g.dv[1][l] = v.y, g.dv[2][l] = v.z;
-    g.dw[0][l] = w.x, g.dw[1][l] = w.y, g.dw[2][l] = w.z;
   }
 }
 

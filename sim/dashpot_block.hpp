@@ -67,12 +67,10 @@ inline DashpotBlock pair_dashpots(const PairIncidence& inc, const PairDashpot* r
   for (Index e = inc.as_j_start[k]; e < inc.as_j_start[k + 1]; ++e) add(records[inc.as_j[e]], false);
   for (Index q = inc.row_start[k]; q < inc.row_start[k + 1]; ++q) add(records[q], true);
   DashpotBlock D;
-  const Two* sums[6] = {&mn0, &mn1, &mn2, &tn0, &tn1, &tn2};
-  for (int c = 0; c < 3; ++c) {
-    D.move_nn[2 * c] = (*sums[c])[0];
-    D.move_nn[2 * c + 1] = (*sums[c])[1];
-    D.turn_nn[2 * c] = (*sums[3 + c])[0];
-    D.turn_nn[2 * c + 1] = (*sums[3 + c])[1];
+  const Two mn[3] = {mn0, mn1, mn2}, tn[3] = {tn0, tn1, tn2};
+  for (int c = 0; c < 6; ++c) {
+    D.move_nn[c] = mn[c / 2][c % 2];
+    D.turn_nn[c] = tn[c / 2][c % 2];
   }
   D.move = move_turn[0];
   D.turn = move_turn[1];
@@ -115,6 +113,17 @@ struct IncrementGroup {
     }
     mass[lane] = lane_mass;
     inertia[lane] = lane_inertia;
+  }
+  DashpotBlock block(int lane) const {
+    DashpotBlock own;
+    own.move = move[lane];
+    own.turn = turn[lane];
+    for (int c = 0; c < 6; ++c) {
+      own.move_nn[c] = move_nn[c][lane];
+      own.turn_nn[c] = turn_nn[c][lane];
+    }
+    own.coupling = Vec3(coupling[0][lane], coupling[1][lane], coupling[2][lane]);
+    return own;
   }
   Vec3 velocity_increment(int lane) const { return {dv[0][lane], dv[1][lane], dv[2][lane]}; }
   Vec3 spin_increment(int lane) const { return {dw[0][lane], dw[1][lane], dw[2][lane]}; }
