@@ -1,5 +1,6 @@
 // Output folders: an earlier run's results are never replaced without being asked.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -19,7 +20,9 @@ std::string slurp(const fs::path& p) {
 }
 
 struct OutputFolder : ::testing::Test {
-  fs::path root = fs::temp_directory_path() / "soilbin_output_folder";
+  // One folder per test process: ctest -j runs this fixture's tests side by side, and a shared
+  // folder removed by one test's SetUp under another's feet made them fail now and then.
+  fs::path root = fs::temp_directory_path() / ("soilbin_output_folder_" + std::to_string(::getpid()));
   void SetUp() override {
     fs::remove_all(root);
     fs::create_directories(root);
