@@ -117,6 +117,9 @@ void read_damping(Table& top, Scene& s) {
   s.model.damping.implicit_dashpots = damping.boolean("implicit", s.model.damping.implicit_dashpots,
       {"", "the pass's dashpots on each particle's own new velocity: its step is then limited by the springs alone "
           "(docs/physics.md); beds are made with the lagged ones"});
+  s.model.damping.implicit_weight = damping.number("implicit_weight", s.model.damping.implicit_weight, 0.5, 1.0,
+      {"", "with implicit dashpots, the weight of the new velocity in a particle's own dashpots: 1 backward (stable "
+          "at any step), 0.5 centred on the mean of the old and the new (up to twice the lagged step; docs/physics.md)"});
   damping.finish();
 }
 

@@ -26,11 +26,11 @@ inline Vec3 locally_damped(const Vec3& f, const Vec3& v, double alpha) {
 }
 
 // The implicit dashpots' advance (docs/physics.md, "Implicit dashpots"): the particles in
-// groups of four, whose systems (M + dt D) dx = dt F are solved together (IncrementGroup).
+// groups of four, whose systems (M + theta dt D) dx = dt F are solved together (IncrementGroup).
 // The groups are fixed by the particles' order, so the bytes do not depend on the threads.
 void advance_with_implicit_dashpots(const Model& model, Data& d) {
   Particles& p = d.particles;
-  const double dt = model.dt, alpha = model.damping.local;
+  const double dt = model.dt, alpha = model.damping.local, hold = model.damping.implicit_weight * dt;
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size()), groups = (n + 3) / 4;
 #pragma omp parallel for schedule(static) if (n > parallel_threshold())
   for (std::ptrdiff_t group = 0; group < groups; ++group) {
@@ -55,7 +55,7 @@ void advance_with_implicit_dashpots(const Model& model, Data& d) {
       const Vec3 t = alpha > 0.0 ? locally_damped(torque, p.spin[k], alpha) : torque;
       lanes.set(l, own, free ? 1.0 / p.inv_mass[k] : 1.0, free ? 1.0 / p.inv_inertia[k] : 1.0, f, t);
     }
-    implicit_increments(lanes, dt, model.vector_kernels);
+    implicit_increments(lanes, dt, hold, model.vector_kernels);
     for (int l = 0; l < count; ++l) {
       const std::size_t k = static_cast<std::size_t>(first + l);
       if (p.inv_mass[k] > 0.0) {

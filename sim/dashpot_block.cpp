@@ -94,20 +94,20 @@ scalar_solve::BlockLanes<double> block_lanes(const DashpotBlock& own) {
 
 }  // namespace
 
-void implicit_increment(const DashpotBlock& own, double mass, double inertia, double dt, const Vec3& force,
-                        const Vec3& torque, Vec3& dv, Vec3& dw) {
+void implicit_increment(const DashpotBlock& own, double mass, double inertia, double dt, double hold,
+                        const Vec3& force, const Vec3& torque, Vec3& dv, Vec3& dw) {
   scalar_solve::Vec3Lanes<double> v, w;
-  scalar_solve::implicit_increment(block_lanes(own), mass, inertia, dt, {force.x(), force.y(), force.z()},
+  scalar_solve::implicit_increment(block_lanes(own), mass, inertia, dt, hold, {force.x(), force.y(), force.z()},
                                    {torque.x(), torque.y(), torque.z()}, 0.0, 1.0, v, w);
   dv = Vec3(v.x, v.y, v.z);
   dw = Vec3(w.x, w.y, w.z);
 }
 
-void implicit_increments(IncrementGroup& g, double dt, bool vector) {
-  if (vector && implicit_increments_avx2_available()) return implicit_increments_avx2(g, dt);
+void implicit_increments(IncrementGroup& g, double dt, double hold, bool vector) {
+  if (vector && implicit_increments_avx2_available()) return implicit_increments_avx2(g, dt, hold);
   for (int l = 0; l < 4; ++l) {
     Vec3 dv, dw;
-    implicit_increment(g.block(l), g.mass[l], g.inertia[l], dt, Vec3(g.force[0][l], g.force[1][l], g.force[2][l]),
+    implicit_increment(g.block(l), g.mass[l], g.inertia[l], dt, hold, Vec3(g.force[0][l], g.force[1][l], g.force[2][l]),
                        Vec3(g.torque[0][l], g.torque[1][l], g.torque[2][l]), dv, dw);
     for (int c = 0; c < 3; ++c) {
       g.dv[c][l] = dv[c];

@@ -87,9 +87,10 @@ void add_boundary_dashpots(const Model& model, const Data& d, std::size_t k, Das
 // then add_boundary_dashpots, as the advance sums them.
 DashpotBlock own_dashpots(const Model& model, const Data& d, std::size_t k);
 
-// The velocity and spin increments that solve (M + dt D) dx = dt (force, torque).
-void implicit_increment(const DashpotBlock& own, double mass, double inertia, double dt, const Vec3& force,
-                        const Vec3& torque, Vec3& dv, Vec3& dw);
+// The velocity and spin increments that solve (M + hold D) dx = dt (force, torque); hold is
+// theta dt (Model::Damping::implicit_weight).
+void implicit_increment(const DashpotBlock& own, double mass, double inertia, double dt, double hold,
+                        const Vec3& force, const Vec3& torque, Vec3& dv, Vec3& dw);
 
 // The same for four particles at once, lane l of every array particle l: the advance solves
 // them so, with AVX2 where the CPU has it (sim/dashpot_solve_avx2.cpp), one by one otherwise;
@@ -128,8 +129,8 @@ struct IncrementGroup {
   Vec3 velocity_increment(int lane) const { return {dv[0][lane], dv[1][lane], dv[2][lane]}; }
   Vec3 spin_increment(int lane) const { return {dw[0][lane], dw[1][lane], dw[2][lane]}; }
 };
-void implicit_increments(IncrementGroup& group, double dt, bool vector);  // vector: AVX2 if the CPU has it
+void implicit_increments(IncrementGroup& group, double dt, double hold, bool vector);  // vector: AVX2 if the CPU has it
 bool implicit_increments_avx2_available();
-void implicit_increments_avx2(IncrementGroup& group, double dt);
+void implicit_increments_avx2(IncrementGroup& group, double dt, double hold);
 
 }  // namespace soilbin

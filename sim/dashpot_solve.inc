@@ -1,4 +1,4 @@
-// The solve of one particle's implicit dashpots, (M + dt D) dx = dt (force, torque), written
+// The solve of one particle's implicit dashpots, (M + h D) dx = dt (force, torque), written
 // once over a lane type L: a double (one particle: sim/dashpot_block.cpp) or four doubles
 // (four particles: sim/dashpot_solve_avx2.cpp). Every lane does the same operations in the
 // same order, without fused multiply-adds, so both give the same bytes.
@@ -49,26 +49,27 @@ template <class L>
   return (a.x * b.x + a.y * b.y) + a.z * b.z;
 }
 
-// (M + dt D) by the Schur complement of its translation block, with the block's structure:
-// both diagonal blocks symmetric, the coupling dt [s]x skew (s = the sums' coupling), so that
-// [[T, -dt [s]x], [dt [s]x, R]] (dv, dw) = dt (force, torque). `zero` and `one` as lanes.
+// (M + h D) by the Schur complement of its translation block, with the block's structure:
+// both diagonal blocks symmetric, the coupling h [s]x skew (s = the sums' coupling), so that
+// [[T, -h [s]x], [h [s]x, R]] (dv, dw) = dt (force, torque). h is the step times the weight
+// of the new velocity (Model::Damping::implicit_weight). `zero` and `one` as lanes.
 template <class L>
-[[gnu::always_inline]] inline void implicit_increment(const BlockLanes<L>& own, L mass, L inertia, L dt,
+[[gnu::always_inline]] inline void implicit_increment(const BlockLanes<L>& own, L mass, L inertia, L dt, L h,
                                                       const Vec3Lanes<L>& force, const Vec3Lanes<L>& torque, L zero,
                                                       L one, Vec3Lanes<L>& dv, Vec3Lanes<L>& dw) {
   L t[6], r[6];
   for (int c = 0; c < 6; ++c) {
-    t[c] = dt * own.move_nn[c];
-    r[c] = -dt * own.turn_nn[c];
+    t[c] = h * own.move_nn[c];
+    r[c] = -h * own.turn_nn[c];
   }
-  const L t_iso = mass + dt * own.move, r_iso = inertia + dt * own.turn;
+  const L t_iso = mass + h * own.move, r_iso = inertia + h * own.turn;
   for (int c = 0; c < 3; ++c) {
     t[c] = t[c] + t_iso;
     r[c] = r[c] + r_iso;
   }
   L t_inverse[6];
   inverse(t, one, t_inverse);
-  const Vec3Lanes<L> s{dt * own.coupling[0], dt * own.coupling[1], dt * own.coupling[2]};
+  const Vec3Lanes<L> s{h * own.coupling[0], h * own.coupling[1], h * own.coupling[2]};
   // The top-right block is X = -[s]x; Y = T^-1 X column by column (X e_k = e_k x s).
   const Vec3Lanes<L> y0 = times(t_inverse, zero, -s.z, s.y);
   const Vec3Lanes<L> y1 = times(t_inverse, s.z, zero, -s.x);

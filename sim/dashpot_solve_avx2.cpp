@@ -29,7 +29,7 @@ inline void store(double* p, D4 v) { *reinterpret_cast<D4*>(p) = v; }
 
 }  // namespace
 
-void implicit_increments_avx2(IncrementGroup& g, double dt) {
+void implicit_increments_avx2(IncrementGroup& g, double dt, double hold) {
   avx2_solve::BlockLanes<D4> b;
   b.move = load(g.move);
   b.turn = load(g.turn);
@@ -39,8 +39,9 @@ void implicit_increments_avx2(IncrementGroup& g, double dt) {
   }
   for (int c = 0; c < 3; ++c) b.coupling[c] = load(g.coupling[c]);
   const D4 zero = {0.0, 0.0, 0.0, 0.0}, one = {1.0, 1.0, 1.0, 1.0}, step = {dt, dt, dt, dt};
+  const D4 held = {hold, hold, hold, hold};
   avx2_solve::Vec3Lanes<D4> v, w;
-  avx2_solve::implicit_increment(b, load(g.mass), load(g.inertia), step,
+  avx2_solve::implicit_increment(b, load(g.mass), load(g.inertia), step, held,
                                  {load(g.force[0]), load(g.force[1]), load(g.force[2])},
                                  {load(g.torque[0]), load(g.torque[1]), load(g.torque[2])}, zero, one, v, w);
   store(g.dv[0], v.x);
@@ -59,7 +60,7 @@ void implicit_increments_avx2(IncrementGroup& g, double dt) {
 
 namespace soilbin {
 bool implicit_increments_avx2_available() { return false; }
-void implicit_increments_avx2(IncrementGroup&, double) {}
+void implicit_increments_avx2(IncrementGroup&, double, double) {}
 }  // namespace soilbin
 
 #endif

@@ -30,6 +30,10 @@ struct Damping {
   // Each particle's dashpots on its own new velocity (sim/dashpot_block.hpp) rather than on
   // the lagged one: the step is then limited by the springs alone.
   bool implicit_dashpots = false;
+  // The weight of the new velocity in a particle's own dashpots when implicit: 1 (backward:
+  // stable at any step for the damping alone) or down to 1/2 (centred on the mean of the old
+  // and the new velocity: stable up to twice the lagged dashpots' step).
+  double implicit_weight = 1.0;
   // Whether there are viscous dashpots to take so (the stages ask this, not the flag alone).
   bool dashpots_implicit() const { return implicit_dashpots && viscous > 0.0; }
 };

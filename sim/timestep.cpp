@@ -89,7 +89,8 @@ TimeStepLimits time_step_limits(const Model& model, Data& d) {
   // A mode of mass M, spring K and dashpot C steps stably under central differences (the
   // dashpot on the lagged velocity) while K/M dt^2 + 2 C/M dt < 4; the modes of neighbours
   // coupled through their contacts reach up to twice a particle's own K and C (Gershgorin),
-  // so the limit taken is the root of K/M dt^2 + 2 C/M dt = 2.
+  // so the limit taken is the root of K/M dt^2 + 2 C/M dt = 2 (C times the lagged share with
+  // implicit dashpots).
   auto damped_limit = [](double k_over_m, double c_over_m) {
     return (std::sqrt(c_over_m * c_over_m + 2.0 * k_over_m) - c_over_m) / k_over_m;
   };
@@ -103,13 +104,18 @@ TimeStepLimits time_step_limits(const Model& model, Data& d) {
     const double kr = m.k_turn[i] + missing * ks_self * p.radius[i] * p.radius[i];
     if (km > 0.0) out.estimate = std::min(out.estimate, std::sqrt(1.0 / (p.inv_mass[i] * km)));
     if (kr > 0.0) out.stable = std::min(out.stable, std::sqrt(1.0 / (p.inv_inertia[i] * kr)));
-    if (model.damping.viscous > 0.0 && !model.damping.implicit_dashpots) {
+    // Implicit dashpots of weight theta leave (1 - theta) of each particle's own dashpots on
+    // its lagged velocity in the worst mode (docs/physics.md): none at theta = 1.
+    const double lagged_share = model.damping.implicit_dashpots ? 1.0 - model.damping.implicit_weight : 1.0;
+    if (model.damping.viscous > 0.0 && lagged_share > 0.0) {
       const auto self = contact_dashpots(model, kn_self, ks_self, 2.0 * p.inv_mass[i],
                                          2.0 * rotation_arm(p, static_cast<Index>(i)));
       const double cm = m.c_move[i] + missing * self[0];
       const double cr = m.c_turn[i] + missing * self[1] * p.radius[i] * p.radius[i];
-      if (km > 0.0) out.dashpots = std::min(out.dashpots, damped_limit(km * p.inv_mass[i], cm * p.inv_mass[i]));
-      if (kr > 0.0) out.dashpots = std::min(out.dashpots, damped_limit(kr * p.inv_inertia[i], cr * p.inv_inertia[i]));
+      if (km > 0.0)
+        out.dashpots = std::min(out.dashpots, damped_limit(km * p.inv_mass[i], lagged_share * cm * p.inv_mass[i]));
+      if (kr > 0.0)
+        out.dashpots = std::min(out.dashpots, damped_limit(kr * p.inv_inertia[i], lagged_share * cr * p.inv_inertia[i]));
     }
   }
   out.stable = std::min({out.stable, out.estimate, out.dashpots});

@@ -79,13 +79,16 @@ inline double sphere_mass(double r, double density) { return density * 4.0 / 3.0
 // A sphere (r 0.01 m, 2760 kg/m3, spring kn) resting on a frictionless floor under gravity,
 // nudged by `kick` m/s, stepped 400 times at `dt`: its oscillation about the rest overlap over
 // the last ten steps against the first ten (below 1: it dies; above: it grows). Its mode is the
-// spring kn in series with the floor's 1e9 and the normal dashpot of critical ratio `beta`.
-inline double resting_sphere_growth(double kn, double beta, double dt, bool implicit_dashpots, double kick) {
+// spring kn in series with the floor's 1e9 and the normal dashpot of critical ratio `beta`,
+// on the lagged velocity or, implicit, of weight `weight` on the new one.
+inline double resting_sphere_growth(double kn, double beta, double dt, bool implicit_dashpots, double kick,
+                                    double weight = 1.0) {
   const double r = 0.01, mass = sphere_mass(r, 2760), k = kn * 1e9 / (kn + 1e9);
   Model m = bare_model();
   m.gravity = Vec3(0, 0, -9.81);
   m.damping.viscous = beta;
   m.damping.implicit_dashpots = implicit_dashpots;
+  m.damping.implicit_weight = weight;
   m.walls.push_back(plane(Vec3::UnitZ(), 0.0, 1e9, 0.0));
   m.dt = dt;
   Data d;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <utility>
 
 #include "sim/dashpot_block.hpp"
 #include "sim/gather.hpp"
@@ -116,14 +117,35 @@ TEST(ImplicitDashpots, StableBeyondTheLaggedLimitUpToTheirOwn) {
   EXPECT_GT(amplitude_growth(1.05 * own, true), 1.0);
 }
 
+// The centred dashpots (weight 1/2) on the same sphere: the recursion
+// (m + dt C/2) z^2 - (2 m - dt^2 K) z + (m - dt C/2) = 0 is stable while w dt < 2, the undamped
+// spring's own limit, whatever the damping (past the lagged limit, short of the backward one's).
+// In general (weight theta) while w dt < 2 ((2 theta - 1) beta + sqrt(1 + (2 theta - 1)^2 beta^2)).
+TEST(ImplicitDashpots, CentredOnesStableUpToTheUndampedSpringsLimit) {
+  const double r = 0.01, kn = 1.1e4;
+  const double mass = sphere_mass(r, 2760);
+  const double w = std::sqrt(kn * 1e9 / (kn + 1e9) / mass);
+  for (const double beta : {0.3, 0.9}) {
+    auto growth = [&](double dt, double weight) { return resting_sphere_growth(kn, beta, dt, true, 1e-5, weight); };
+    EXPECT_GT(resting_sphere_growth(kn, beta, 0.95 * 2.0 / w, false, 1e-5), 1.0) << "beta " << beta;  // lagged
+    EXPECT_LT(growth(0.95 * 2.0 / w, 0.5), 1.0) << "beta " << beta;
+    EXPECT_GT(growth(1.05 * 2.0 / w, 0.5), 1.0) << "beta " << beta;
+    const double b = 0.5 * beta;  // theta = 3/4
+    const double three_quarters = 2.0 * (b + std::sqrt(1.0 + b * b)) / w;
+    EXPECT_LT(growth(0.95 * three_quarters, 0.75), 1.0) << "beta " << beta;
+    EXPECT_GT(growth(1.05 * three_quarters, 0.75), 1.0) << "beta " << beta;
+  }
+}
+
 // A head-on impact of two spheres keeps the analytic restitution exp(-pi b / sqrt(1 - b^2))
 // at a small step: the implicit dashpot is a first-order change that vanishes with dt.
 TEST(ImplicitDashpots, KeepTheAnalyticRestitutionAtASmallStep) {
   const double r = 0.01, kn = 1.1e4, speed = 0.5;
-  for (const double beta : {0.1, 0.5}) {
+  for (const auto& [beta, weight] : {std::pair{0.1, 1.0}, {0.5, 1.0}, {0.1, 0.5}, {0.5, 0.5}}) {
     Model m = bare_model();
     m.damping.viscous = beta;
     m.damping.implicit_dashpots = true;
+    m.damping.implicit_weight = weight;
     Data d;
     d.particles.add(Vec3(-r - 1e-4, 0, 0), r, 2760, kn, kn, 0.5);
     d.particles.add(Vec3(r + 1e-4, 0, 0), r, 2760, kn, kn, 0.5);
@@ -139,7 +161,7 @@ TEST(ImplicitDashpots, KeepTheAnalyticRestitutionAtASmallStep) {
     }
     const double e = std::exp(-kPi * beta / std::sqrt(1 - beta * beta));
     const double v_after = d.particles.velocity[1].x() - d.particles.velocity[0].x();
-    EXPECT_NEAR(v_after / (2 * speed), e, 0.01 * e) << "beta " << beta;
+    EXPECT_NEAR(v_after / (2 * speed), e, 0.01 * e) << "beta " << beta << ", weight " << weight;
   }
 }
 
@@ -155,9 +177,18 @@ TEST(ImplicitDashpots, LiftTheDashpotsLimitOnTheTimeStep) {
   EXPECT_GT(limits.dashpots, 1e299);
   EXPECT_NEAR(limits.stable / limits.estimate, std::sqrt(0.4), 1e-12);  // the rotational spring's
   EXPECT_NO_THROW(choose_time_step(m, d, 0.4, 0.0));
+  // Centred, half of each particle's own dashpots stays on the lagged velocity: the limit lies
+  // between the lagged one and the springs'.
+  m.damping.implicit_dashpots = false;
+  const double lagged = time_step_limits(m, d).dashpots;
+  m.damping.implicit_dashpots = true;
+  m.damping.implicit_weight = 0.5;
+  const double centred = time_step_limits(m, d).dashpots;
+  EXPECT_GT(centred, 1.2 * lagged);
+  EXPECT_LT(centred, 2.0 * lagged);
 }
 
-// The increment solves (M + dt D) dx = dt (force, torque) for a block with every coupling:
+// The increment solves (M + theta dt D) dx = dt (force, torque) for a block with every coupling:
 // contacts all round but unbalanced, some sliding (no shear dashpot).
 TEST(ImplicitDashpots, TheIncrementSolvesTheImplicitSystem) {
   DashpotBlock own;
@@ -167,15 +198,16 @@ TEST(ImplicitDashpots, TheIncrementSolvesTheImplicitSystem) {
   }
   const double mass = 0.0116, inertia = 4.6e-7;
   const Vec3 force(0.3, -1.2, 0.7), torque(2e-3, 1e-3, -4e-3);
-  for (const double dt : {1e-6, 1e-4, 1e-2}) {  // from the mass dominating to the dashpots dominating
+  for (const auto& [dt, weight] : {std::pair{1e-6, 1.0}, {1e-4, 1.0}, {1e-2, 1.0}, {1e-4, 0.5}, {1e-2, 0.5}}) {
+    // (from the mass dominating to the dashpots dominating)
     Vec3 dv, dw;
-    implicit_increment(own, mass, inertia, dt, force, torque, dv, dw);
-    Matrix6 system = dt * own.matrix();
+    implicit_increment(own, mass, inertia, dt, weight * dt, force, torque, dv, dw);
+    Matrix6 system = (weight * dt) * own.matrix();
     system.diagonal() += (Vector6() << mass, mass, mass, inertia, inertia, inertia).finished();
     Vector6 x, b;
     x << dv, dw;
     b << dt * force, dt * torque;
-    EXPECT_LT((system * x - b).norm(), 1e-10 * b.norm()) << "dt " << dt;
+    EXPECT_LT((system * x - b).norm(), 1e-10 * b.norm()) << "dt " << dt << ", weight " << weight;
     EXPECT_GT(own.coupling.norm(), 1e-3);  // the coupling is there to be solved for
   }
 }
@@ -185,7 +217,7 @@ TEST(ImplicitDashpots, TheIncrementSolvesTheImplicitSystem) {
 TEST(ImplicitDashpots, FourAtOnceGiveEachParticlesOwnSolve) {
   IncrementGroup group;
   Vec3 dv[4], dw[4];
-  const double dt = 2e-5;
+  const double dt = 2e-5, hold = 0.5 * dt;  // (centred: the hold apart from the step)
   for (int l = 0; l < 4; ++l) {
     DashpotBlock own;
     for (int c = 0; c < 3 + 2 * l; ++c) {
@@ -195,12 +227,12 @@ TEST(ImplicitDashpots, FourAtOnceGiveEachParticlesOwnSolve) {
     const double mass = 0.0116 * (1.0 + 0.1 * l), inertia = 4.6e-7 * (1.0 - 0.05 * l);
     const Vec3 force(0.3 + l, -1.2, 0.7 * l), torque(2e-3, 1e-3 * l, -4e-3);
     group.set(l, own, mass, inertia, force, torque);
-    implicit_increment(own, mass, inertia, dt, force, torque, dv[l], dw[l]);
+    implicit_increment(own, mass, inertia, dt, hold, force, torque, dv[l], dw[l]);
   }
   for (const bool vector : {false, true}) {
     if (vector && !implicit_increments_avx2_available()) continue;
     IncrementGroup solved = group;
-    implicit_increments(solved, dt, vector);
+    implicit_increments(solved, dt, hold, vector);
     for (int l = 0; l < 4; ++l) {
       const Vec3 v = solved.velocity_increment(l), w = solved.spin_increment(l);
       EXPECT_EQ(std::memcmp(v.data(), dv[l].data(), sizeof(Vec3)), 0) << "lane " << l << (vector ? ", AVX2" : "");
