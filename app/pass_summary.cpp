@@ -163,7 +163,11 @@ void note_process(SummaryNotes& n, const PassTally& tally) {
     n.state_checks = {{"checks", c->checks()},
                       {"last_sound_step", c->last_sound_step()},
                       {"fastest_particle", c->fastest_speed()},
-                      {"fastest_at_step", c->fastest_at_step()}};
+                      {"fastest_at_step", c->fastest_at_step()},
+                      {"limit_checks", c->limit_checks()},
+                      {"lowest_stability_limit_s", c->lowest_limit()},
+                      {"lowest_limit_at_step", c->lowest_limit_at_step()},
+                      {"dt_above_limit", c->step_above_limit()}};
 }
 
 }  // namespace

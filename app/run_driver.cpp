@@ -79,7 +79,7 @@ void RunDriver::go(StageTimes* times) {
   for (std::uint64_t s = first_ + 1; s <= last_; ++s) {
     step(model_, data_, times);
     const double from = omp_get_wtime();
-    check_.at_step(data_, s);
+    check_.at_step(model_, data_, s);
     raise(moment(s, false), false);
     event_seconds_ += omp_get_wtime() - from;
   }

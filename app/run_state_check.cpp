@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <sstream>
+
+#include "sim/timestep.hpp"
 
 namespace soilbin {
 
@@ -40,6 +43,24 @@ void RunStateCheck::at_step(const Data& data, std::uint64_t step) {
     fastest_step_ = step;
   }
   last_sound_ = step;
+}
+
+void RunStateCheck::at_step(const Model& model, const Data& data, std::uint64_t step) {
+  at_step(data, step);
+  if (limit_every_ == 0 || step % limit_every_ != 0) return;
+  ++limit_checks_;
+  const double limit = time_step_limits_now(model, data).stable;
+  if (limit_checks_ == 1 || limit < lowest_limit_) {
+    lowest_limit_ = limit;
+    lowest_limit_step_ = step;
+  }
+  if (model.dt > limit && !above_) {
+    above_ = true;
+    std::cerr << "soilbin: warning: step " << step << ": the bed's time step limit as it stands now, " << limit
+              << " s, is below the pass's step " << model.dt
+              << " s (the tool has pressed contacts together); the pass goes on, but it may carry a bounded "
+                 "instability: lower [run] dt_factor (state_checks in summary.json keep the lowest limit)\n";
+  }
 }
 
 }  // namespace soilbin

@@ -23,21 +23,34 @@ double check_run_state(const Scene& scene, const Data& data, std::uint64_t step)
 // The check as the pass runs it, every `every` steps, keeping what it found: how often it
 // looked, the last step found sound, and the fastest particle it saw (the first sign of a
 // step too large for the stiffness, long before a particle leaves the bin).
+//
+// Every `limit_every` steps it also takes the time step's stability limit of the bed as it
+// stands (time_step_limits_now): the pass's step was checked against the settled bed only,
+// and a tool presses contacts together. The lowest limit seen is kept, and the first time the
+// step lies above it a warning says so on stderr (the run goes on: the limit is a bound for
+// the worst mode, and the draft is the user's to judge).
 class RunStateCheck {
  public:
-  RunStateCheck(const Scene& scene, std::uint64_t every = 100) : scene_(scene), every_(every) {}
+  RunStateCheck(const Scene& scene, std::uint64_t every = 100, std::uint64_t limit_every = 1000)
+      : scene_(scene), every_(every), limit_every_(limit_every) {}
   void at_step(const Data& data, std::uint64_t step);
+  void at_step(const Model& model, const Data& data, std::uint64_t step);  // and the limit, when due
 
   std::uint64_t checks() const { return checks_; }
   std::uint64_t last_sound_step() const { return last_sound_; }
   double fastest_speed() const { return fastest_; }
   std::uint64_t fastest_at_step() const { return fastest_step_; }
+  std::uint64_t limit_checks() const { return limit_checks_; }
+  double lowest_limit() const { return lowest_limit_; }  // s; 0 before the first look
+  std::uint64_t lowest_limit_at_step() const { return lowest_limit_step_; }
+  bool step_above_limit() const { return above_; }  // at some look, dt > the limit then
 
  private:
   const Scene& scene_;
-  std::uint64_t every_;
-  std::uint64_t checks_ = 0, last_sound_ = 0, fastest_step_ = 0;
-  double fastest_ = 0.0;
+  std::uint64_t every_, limit_every_;
+  std::uint64_t checks_ = 0, last_sound_ = 0, fastest_step_ = 0, limit_checks_ = 0, lowest_limit_step_ = 0;
+  double fastest_ = 0.0, lowest_limit_ = 0.0;
+  bool above_ = false;
 };
 
 }  // namespace soilbin

@@ -82,6 +82,10 @@ void load_modes(const Model& model, const Data& d, ModeLoads& m) {
 
 TimeStepLimits time_step_limits(const Model& model, Data& d) {
   update_neighbors(model, d);
+  return time_step_limits_now(model, d);
+}
+
+TimeStepLimits time_step_limits_now(const Model& model, const Data& d) {
   const Particles& p = d.particles;
   const std::size_t n = p.size();
   ModeLoads m(n);

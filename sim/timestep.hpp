@@ -16,6 +16,9 @@ struct TimeStepLimits {
 };
 
 TimeStepLimits time_step_limits(const Model& model, Data& data);
+// The same on the neighbour lists as they stand, refreshing nothing (a run's check reads it
+// between steps without changing the state: a list build here would change the bytes).
+TimeStepLimits time_step_limits_now(const Model& model, const Data& data);
 
 // The refusal limit (TimeStepLimits::stable).
 double stable_time_step_limit(const Model& model, Data& data);
