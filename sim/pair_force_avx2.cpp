@@ -339,11 +339,12 @@ std::size_t pair_block(const PairKernel& c, const Block& k) {
 
 }  // namespace
 
-std::size_t pair_forces_avx2(const PairKernel& c, std::ptrdiff_t begin, std::ptrdiff_t end) {
-  // First the pairs that are apart and not bonded (a fifth to a third of a list, more with a
-  // wider skin) are settled one by one, by the same test as pair_force's; the others are
-  // gathered and computed four at a time, so that no lane is spent on a pair with no force.
-  std::ptrdiff_t active[kPairChunk];
+namespace {
+
+// The pairs of [begin, end) with a force to compute, into `active`: those bonded, and the others
+// that touch (by the same test as pair_force's); the rest are settled by pair_apart. Returns how
+// many are active.
+std::ptrdiff_t screen_bonded_bed(const PairKernel& c, std::ptrdiff_t begin, std::ptrdiff_t end, std::ptrdiff_t* active) {
   std::ptrdiff_t count = 0;
   for (std::ptrdiff_t k = begin; k < end; ++k) {
     // The partner's line is the latency that bounds this loop: ask for it early.
@@ -361,6 +362,42 @@ std::size_t pair_forces_avx2(const PairKernel& c, std::ptrdiff_t begin, std::ptr
     }
     active[count++] = k;
   }
+  return count;
+}
+
+// The same on a bed without bonds, without a branch on the pair. There whether a pair touches
+// is as good as random along the list, and the mispredicted branch cost more than the test
+// (about 6 % of a step on the peer scene): each pair is written to both lists, and the count
+// of the one it belongs to moves on. (On a bonded bed the unbonded pairs are mostly apart,
+// the branch is predicted, and this way was 10-15 % slower there: docs/performance.md.)
+std::ptrdiff_t screen_unbonded_bed(const PairKernel& c, std::ptrdiff_t begin, std::ptrdiff_t end, std::ptrdiff_t* active) {
+  std::ptrdiff_t apart[kPairChunk];
+  std::ptrdiff_t count = 0, apart_count = 0;
+  for (std::ptrdiff_t k = begin; k < end; ++k) {
+    if (k + kPrefetchDistance < c.size) __builtin_prefetch(&c.kin[c.j[k + kPrefetchDistance]]);
+    const Kinematics& a = c.kin[c.i[k]];
+    const Kinematics& b = c.kin[c.j[k]];
+    const double dx = b.x - a.x, dy = b.y - a.y, dz = b.z - a.z;
+    const double reach = a.r + b.r;
+    const bool touching = (dx * dx + dy * dy) + dz * dz < reach * reach;  // squaredNorm's order
+    active[count] = k;
+    apart[apart_count] = k;
+    count += touching;
+    apart_count += !touching;
+  }
+  for (std::ptrdiff_t at = 0; at < apart_count; ++at) pair_apart(c, apart[at]);
+  return count;
+}
+
+}  // namespace
+
+std::size_t pair_forces_avx2(const PairKernel& c, std::ptrdiff_t begin, std::ptrdiff_t end) {
+  // First the pairs that are apart and not bonded (a fifth to a third of a list, more with a
+  // wider skin) are settled one by one; the others are gathered and computed four at a time,
+  // so that no lane is spent on a pair with no force.
+  std::ptrdiff_t active[kPairChunk];
+  const bool any_bond = !c.bonds->intact.empty();
+  const std::ptrdiff_t count = any_bond ? screen_bonded_bed(c, begin, end, active) : screen_unbonded_bed(c, begin, end, active);
   std::size_t broke = 0;
   std::ptrdiff_t at = 0;
   for (; at + 4 <= count; at += 4) {

@@ -77,7 +77,7 @@ bool same_bond_state(const BondList& a, const BondList& b) {
 
 // Runs the scalar and the vector kernel side by side, comparing every step.
 // expect_classes: 0 for one law per pair, otherwise the number of law classes.
-void expect_same_bytes(SmallBed bed, std::uint32_t expect_classes) {
+void expect_same_bytes(SmallBed bed, std::uint32_t expect_classes, bool bonded = true) {
   // Weaker bonds than the paper's, so that the driven particles break many.
   bed.model.bond.normal_strength *= 0.05;
   bed.model.bond.shear_strength *= 0.05;
@@ -106,9 +106,13 @@ void expect_same_bytes(SmallBed bed, std::uint32_t expect_classes) {
               "%zu springs tilted past the series\n",
               scalar.data.particles.size(), scalar.data.pairs.size(), scalar.data.bonds.broken_total - broken_before,
               seen.sliding, seen.stretched_bonds, seen.tilted);
-  EXPECT_GT(scalar.data.bonds.broken_total - broken_before, 10u) << "no bond broke: the breakage path is untested";
+  if (bonded) {
+    EXPECT_GT(scalar.data.bonds.broken_total - broken_before, 10u) << "no bond broke: the breakage path is untested";
+    EXPECT_GT(seen.stretched_bonds, 100u) << "no bond stretched apart: the gap path is untested";
+  } else {
+    EXPECT_EQ(scalar.data.bonds.size(), 0u);
+  }
   EXPECT_GT(seen.sliding, 100u) << "no contact slid: the Coulomb path is untested";
-  EXPECT_GT(seen.stretched_bonds, 100u) << "no bond stretched apart: the gap path is untested";
   EXPECT_GT(seen.tilted, 10u) << "no spring tilted past the series: the square-root rotation is untested";
   EXPECT_EQ(seen.dashpot_records_amiss, 0u) << "a dashpot record is not zero where its pair is apart, or zero in touch";
 }
@@ -119,6 +123,15 @@ TEST(PairKernel, VectorGivesTheScalarBytesWithPerPairLaws) {
   if (!pair_forces_avx2_available()) GTEST_SKIP() << "this CPU has no AVX2";
   SmallBed bed = quick_small_bed(1500);  // a spread of sizes: one law per pair
   expect_same_bytes(std::move(bed), 0);
+}
+
+TEST(PairKernel, VectorGivesTheScalarBytesOnABedWithoutBonds) {
+  // The vector kernel screens the pairs of a bed without bonds in a way of its own.
+  if (!pair_forces_avx2_available()) GTEST_SKIP() << "this CPU has no AVX2";
+  SmallBed bed = quick_small_bed(1500);
+  bed.data.bonds = BondList{};
+  bed.data.lists_stale = true;
+  expect_same_bytes(std::move(bed), 0, false);
 }
 
 TEST(PairKernel, VectorGivesTheScalarBytesWithTwoLawClasses) {
