@@ -365,6 +365,11 @@ std::ptrdiff_t screen_bonded_bed(const PairKernel& c, std::ptrdiff_t begin, std:
   return count;
 }
 
+// How far ahead the branch-free screen asks for a partner's line. Its loop is short, so 16
+// pairs (the kernel's distance elsewhere) came too soon: 64 was 10 % faster on the peer scene
+// than 16, and 128 or 256 no faster than 64 (docs/performance.md).
+constexpr std::ptrdiff_t kScreenAhead = 64;
+
 // The same on a bed without bonds, without a branch on the pair. There whether a pair touches
 // is as good as random along the list, and the mispredicted branch cost more than the test
 // (about 6 % of a step on the peer scene): each pair is written to both lists, and the count
@@ -374,7 +379,7 @@ std::ptrdiff_t screen_unbonded_bed(const PairKernel& c, std::ptrdiff_t begin, st
   std::ptrdiff_t apart[kPairChunk];
   std::ptrdiff_t count = 0, apart_count = 0;
   for (std::ptrdiff_t k = begin; k < end; ++k) {
-    if (k + kPrefetchDistance < c.size) __builtin_prefetch(&c.kin[c.j[k + kPrefetchDistance]]);
+    if (k + kScreenAhead < c.size) __builtin_prefetch(&c.kin[c.j[k + kScreenAhead]]);
     const Kinematics& a = c.kin[c.i[k]];
     const Kinematics& b = c.kin[c.j[k]];
     const double dx = b.x - a.x, dy = b.y - a.y, dz = b.z - a.z;

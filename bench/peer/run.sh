@@ -12,6 +12,9 @@
 # soilbin starts from. The draft is the mean of -Fx over the timed steps (every 10th), with the
 # sd of those samples.
 #
+# PEER_BASELINE=/path/to/another/bench_peer runs that binary too in every round (code
+# "baseline" in the table): an A/B of two soilbin builds in the same minutes as LIGGGHTS.
+#
 # Needs build/ (cmake -S . -B build && cmake --build build -j2). The peer bed is built and
 # cached by soilbin on the first call (a few minutes).
 set -eu
@@ -51,6 +54,11 @@ for round in $(seq "$rounds"); do
   for t in ${PEER_THREADS:-1 2}; do
     ./build/bench/bench_peer run "$scene" --warmup "$warmup" --steps "$steps" --threads "$t" > "$work/row.json"
     cat "$work/row.json" | tee -a "$results"
+    if [ -n "${PEER_BASELINE:-}" ]; then
+      "$PEER_BASELINE" run "$scene" --warmup "$warmup" --steps "$steps" --threads "$t" |
+        sed 's/"code":"soilbin"/"code":"baseline"/' > "$work/row.json"
+      cat "$work/row.json" | tee -a "$results"
+    fi
     liggghts_once "$t" > "$work/row.json"
     cat "$work/row.json" | tee -a "$results"
   done
@@ -61,7 +69,7 @@ import json, sys, statistics
 rows = [json.loads(l) for l in open(sys.argv[1]) if l.strip()]
 print("\n%-8s %-8s %14s %14s %12s %16s" % ("code", "threads", "M p-steps/s", "(each round)", "draft (N)", "sd in window (N)"))
 best, draft = {}, {}
-for code in ("soilbin", "liggghts"):
+for code in ("soilbin", "baseline", "liggghts"):
     for t in (1, 2):
         rs = [r for r in rows if r["code"] == code and r["threads"] == t]
         if not rs: continue
@@ -83,4 +91,7 @@ for t in (1, 2):
     if ("soilbin", t) in best and ("liggghts", t) in best:
         print("soilbin / LIGGGHTS at %d thread(s) / rank(s): speed %.2f, draft %+.1f %%" % (
             t, best[("soilbin", t)] / best[("liggghts", t)], 100 * (draft[("soilbin", t)] / draft[("liggghts", t)] - 1)))
+    if ("baseline", t) in best and ("liggghts", t) in best:
+        print("baseline / LIGGGHTS at %d: %.2f; soilbin / baseline %.3f" % (
+            t, best[("baseline", t)] / best[("liggghts", t)], best[("soilbin", t)] / best[("baseline", t)]))
 PY
