@@ -344,7 +344,8 @@ namespace {
 // The pairs of [begin, end) with a force to compute, into `active`: those bonded, and the others
 // that touch (by the same test as pair_force's); the rest are settled by pair_apart. Returns how
 // many are active.
-[[gnu::always_inline]] inline std::ptrdiff_t screen_bonded_bed(const PairKernel& c, std::ptrdiff_t begin, std::ptrdiff_t end, std::ptrdiff_t* active) {
+[[gnu::always_inline]] inline std::ptrdiff_t screen_bonded_bed(const PairKernel& c, std::ptrdiff_t begin,
+                                                               std::ptrdiff_t end, std::ptrdiff_t* active) {
   std::ptrdiff_t count = 0;
   for (std::ptrdiff_t k = begin; k < end; ++k) {
     // The partner's line is the latency that bounds this loop: ask for it early.
@@ -375,7 +376,8 @@ constexpr std::ptrdiff_t kScreenAhead = 64;
 // (about 6 % of a step on the peer scene): each pair is written to both lists, and the count
 // of the one it belongs to moves on. (On a bonded bed the unbonded pairs are mostly apart,
 // the branch is predicted, and this way was 10-15 % slower there: docs/performance.md.)
-[[gnu::noinline]] std::ptrdiff_t screen_unbonded_bed(const PairKernel& c, std::ptrdiff_t begin, std::ptrdiff_t end, std::ptrdiff_t* active) {
+[[gnu::noinline]] std::ptrdiff_t screen_unbonded_bed(const PairKernel& c, std::ptrdiff_t begin, std::ptrdiff_t end,
+                                                     std::ptrdiff_t* active) {
   std::ptrdiff_t apart[kPairChunk];
   std::ptrdiff_t count = 0, apart_count = 0;
   for (std::ptrdiff_t k = begin; k < end; ++k) {
@@ -402,7 +404,8 @@ std::size_t pair_forces_avx2(const PairKernel& c, std::ptrdiff_t begin, std::ptr
   // so that no lane is spent on a pair with no force.
   std::ptrdiff_t active[kPairChunk];
   const bool any_bond = !c.bonds->intact.empty();
-  const std::ptrdiff_t count = any_bond ? screen_bonded_bed(c, begin, end, active) : screen_unbonded_bed(c, begin, end, active);
+  const std::ptrdiff_t count =
+      any_bond ? screen_bonded_bed(c, begin, end, active) : screen_unbonded_bed(c, begin, end, active);
   std::size_t broke = 0;
   std::ptrdiff_t at = 0;
   for (; at + 4 <= count; at += 4) {

@@ -40,8 +40,9 @@ inline Wall plane(const Vec3& normal, double offset, double kn = 1e9, double fri
 // Bitwise equality of two arrays (for the reproducibility tests).
 template <class T>
 bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(static_cast<const void*>(a.data()), static_cast<const void*>(b.data()),
-                                             a.size() * sizeof(T)) == 0;
+  if (a.size() != b.size()) return false;
+  if (a.empty()) return true;  // (memcmp must not be given an empty vector's null data)
+  return std::memcmp(static_cast<const void*>(a.data()), static_cast<const void*>(b.data()), a.size() * sizeof(T)) == 0;
 }
 
 // Every array of two states (the lists of sim/state_arrays.hpp, per-step ones included, and the
