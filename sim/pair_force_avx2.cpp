@@ -342,7 +342,7 @@ std::size_t pair_block(const PairKernel& c, const Block& k) {
 namespace {
 
 // The pairs of [begin, end) with a force to compute, into `active`: those bonded, and the others
-// that touch (by the same test as pair_force's); the rest are settled by pair_apart. Returns how
+// that touch; the rest are settled by pair_apart. Returns how
 // many are active.
 [[gnu::always_inline]] inline std::ptrdiff_t screen_bonded_bed(const PairKernel& c, std::ptrdiff_t begin,
                                                                std::ptrdiff_t end, std::ptrdiff_t* active) {
@@ -351,15 +351,9 @@ namespace {
     // The partner's line is the latency that bounds this loop: ask for it early.
     if (k + kPrefetchDistance < c.size) __builtin_prefetch(&c.kin[c.j[k + kPrefetchDistance]]);
     const std::int32_t bond = c.bond[k];
-    if (!(bond >= 0 && c.bonds->intact[bond])) {
-      const Kinematics& a = c.kin[c.i[k]];
-      const Kinematics& b = c.kin[c.j[k]];
-      const Vec3 delta(b.x - a.x, b.y - a.y, b.z - a.z);
-      const double reach = a.r + b.r;
-      if (!(delta.squaredNorm() < reach * reach)) {
-        pair_apart(c, k);
-        continue;
-      }
+    if (!(bond >= 0 && c.bonds->intact[bond]) && !particles_touch(c.kin[c.i[k]], c.kin[c.j[k]])) {
+      pair_apart(c, k);
+      continue;
     }
     active[count++] = k;
   }
@@ -382,11 +376,7 @@ constexpr std::ptrdiff_t kScreenAhead = 64;
   std::ptrdiff_t count = 0, apart_count = 0;
   for (std::ptrdiff_t k = begin; k < end; ++k) {
     if (k + kScreenAhead < c.size) __builtin_prefetch(&c.kin[c.j[k + kScreenAhead]]);
-    const Kinematics& a = c.kin[c.i[k]];
-    const Kinematics& b = c.kin[c.j[k]];
-    const double dx = b.x - a.x, dy = b.y - a.y, dz = b.z - a.z;
-    const double reach = a.r + b.r;
-    const bool touching = (dx * dx + dy * dy) + dz * dz < reach * reach;  // squaredNorm's order
+    const bool touching = particles_touch(c.kin[c.i[k]], c.kin[c.j[k]]);
     active[count] = k;
     apart[apart_count] = k;
     count += touching;

@@ -40,6 +40,14 @@ struct PairKernel {
   }
 };
 
+// Whether two listed particles touch, as the screens ask it before the law: the distance
+// squared summed in the law's order (pair_geometry), so that the same pairs touch.
+inline bool particles_touch(const Kinematics& a, const Kinematics& b) {
+  const double dx = b.x - a.x, dy = b.y - a.y, dz = b.z - a.z;
+  const double reach = a.r + b.r;
+  return (dx * dx + dy * dy) + dz * dz < reach * reach;
+}
+
 // A pair that is apart: the shear spring is forgotten (as in PFC), and the result slot (and
 // the dashpot record) is cleared only when needed (most listed pairs stay apart, and stay zero).
 inline void pair_apart(const PairKernel& c, std::ptrdiff_t k) {

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstring>
 #include <utility>
 
 #include "sim/pair_kernel.hpp"
@@ -61,12 +60,8 @@ void count(const Data& d, Coverage& seen) {
 bool same_pair_state(const Data& a, const Data& b) {
   const PairList& x = a.pairs;
   const PairList& y = b.pairs;
-  if (x.size() != y.size()) return false;
-  if (x.dashpot.size() != y.dashpot.size()) return false;
   return same_bytes(x.shear, y.shear) && same_bytes(x.normal_force, y.normal_force) &&
-         std::memcmp(x.result.data(), y.result.data(), x.result.size() * sizeof(PairResult)) == 0 &&
-         (x.dashpot.empty() ||  // (memcmp must not be given the null of an empty vector)
-          std::memcmp(x.dashpot.data(), y.dashpot.data(), x.dashpot.size() * sizeof(PairDashpot)) == 0);
+         same_bytes(x.result, y.result) && same_bytes(x.dashpot, y.dashpot);
 }
 
 bool same_bond_state(const BondList& a, const BondList& b) {
