@@ -32,7 +32,9 @@ Model bed_model(const Model& model) {
 // What keys the cached bed: all that made it, and a read bed's file contents.
 std::string bed_key_text(const Scene& scene, const Model& bed_model) {
   std::string text = bed_cache_text(scene.bed, bed_model);
-  if (!scene.bed_from.empty()) text += "from=" + hex64(fnv1a(bed_file_contents(scene.bed_from))) + "\n";
+  if (!scene.bed_from.empty())
+    text += "from=" + hex64(fnv1a(bed_file_contents(scene.bed_from))) + "\nfrom_trim=" +
+            std::to_string(static_cast<int>(scene.bed_from_trim)) + "\n";
   return text;
 }
 
@@ -83,7 +85,7 @@ ObtainedBed obtain_bed(const Scene& scene, const Model& model, bool rebuild, boo
   if (!scene.bed_from.empty()) {
     // Read, checked and cached; then taken from the cache like any cached bed, so that a pass
     // starts from the same state whether the file was read just now or before.
-    save_checkpoint(bed.cache_file, import_bed(scene.bed_from, scene.bed, m), key);
+    save_checkpoint(bed.cache_file, import_bed(scene.bed_from, scene.bed, m, scene.bed_from_trim), key);
     write_file_atomically(bed.cache_file.substr(0, bed.cache_file.size() - 5) + ".txt", key_text);
     bed.data = load_checkpoint(bed.cache_file, key);
     update_neighbors(m, bed.data);

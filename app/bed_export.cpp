@@ -29,14 +29,9 @@ std::string row(std::initializer_list<double> values) {
   return out + "\n";
 }
 
-std::vector<std::string> export_csv(const std::string& path, const Data& d) {
+// The bed's state beside its spheres: the intact bonds and the contact springs, by sphere id.
+std::vector<std::string> export_state(const std::string& path, const Data& d) {
   const Particles& p = d.particles;
-  std::string particles = "id,x,y,z,radius,vx,vy,vz,wx,wy,wz\n";
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    const Vec3 &x = p.position[k], &v = p.velocity[k], &w = p.spin[k];
-    particles += std::to_string(p.id[k]) + "," +
-                 row({x.x(), x.y(), x.z(), p.radius[k], v.x(), v.y(), v.z(), w.x(), w.y(), w.z()});
-  }
   std::string bonds = "id_i,id_j\n";
   for (std::size_t b = 0; b < d.bonds.size(); ++b)
     if (d.bonds.intact[b])
@@ -55,10 +50,23 @@ std::vector<std::string> export_csv(const std::string& path, const Data& d) {
     contacts += "wall," + std::to_string(p.id[wc.particle[k]]) + "," + std::to_string(wc.wall[k]) + "," +
                 row({wc.shear[k].x(), wc.shear[k].y(), wc.shear[k].z(), wc.normal_force[k]});
   }
-  const std::vector<std::string> files{path, bed_bonds_file(path), bed_contacts_file(path)};
-  write_file_atomically(files[0], particles);
-  write_file_atomically(files[1], bonds);
-  write_file_atomically(files[2], contacts);
+  const std::vector<std::string> files{bed_bonds_file(path), bed_contacts_file(path)};
+  write_file_atomically(files[0], bonds);
+  write_file_atomically(files[1], contacts);
+  return files;
+}
+
+std::vector<std::string> export_csv(const std::string& path, const Data& d) {
+  const Particles& p = d.particles;
+  std::string particles = "id,x,y,z,radius,vx,vy,vz,wx,wy,wz\n";
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const Vec3 &x = p.position[k], &v = p.velocity[k], &w = p.spin[k];
+    particles += std::to_string(p.id[k]) + "," +
+                 row({x.x(), x.y(), x.z(), p.radius[k], v.x(), v.y(), v.z(), w.x(), w.y(), w.z()});
+  }
+  write_file_atomically(path, particles);
+  std::vector<std::string> files{path};
+  for (const std::string& f : export_state(path, d)) files.push_back(f);
   return files;
 }
 
@@ -87,7 +95,11 @@ std::vector<std::string> export_liggghts(const std::string& path, const Data& d,
            num(w.y()) + " " + num(w.z()) + "\n";
   }
   write_file_atomically(path, out);
-  return {path};
+  // LIGGGHTS has no place for soilbin's bonds and contact springs: they go beside the file, as
+  // beside a CSV, so that the bed reads back into soilbin whole.
+  std::vector<std::string> files{path};
+  for (const std::string& f : export_state(path, d)) files.push_back(f);
+  return files;
 }
 
 }  // namespace

@@ -29,7 +29,7 @@ BedFormat bed_format(const std::string& path, const std::string& format);
 //            Velocities: id vx vy vz wx wy wz), every sphere of type 1 and type 2 left for the
 //            walls and tools (their contact constants differ); the box the bin's, its top
 //            `box_top` if above 0 (to hold a tool), else twice the bed; bonds and contact
-//            history have no place in it.
+//            springs have no place in it, so they are written beside it as beside a CSV.
 std::vector<std::string> export_bed(const std::string& path, BedFormat format, const Data& data, const BinSpec& bin,
                                     double bed_height, double box_top = 0.0);
 

@@ -29,7 +29,7 @@ std::string slurp(const std::string& path) {
 
 // The file's spheres, checked against the scene: radius above zero, centre inside the bin, ids
 // unique; those above the bed height are trimmed. Returns the file's bonds (a data file's Bonds).
-BedFile read_particles(const std::string& path, const BedSpec& spec, Data& d, std::vector<std::size_t>& line_of) {
+BedFile read_particles(const std::string& path, const BedSpec& spec, bool trim, Data& d, std::vector<std::size_t>& line_of) {
   BedFile f = read_bed_file(path);
   Particles& p = d.particles;
   const Material& m = spec.material;
@@ -47,7 +47,7 @@ BedFile read_particles(const std::string& path, const BedSpec& spec, Data& d, st
                              ") is outside the bin (0..length, -width/2..width/2, above the floor)");
     if (const auto [it, fresh] = seen.emplace(s.id, s.line); !fresh)
       fail_at(path, s.line, "id " + std::to_string(s.id + f.id_offset) + " again (first on line " + std::to_string(it->second) + ")");
-    if (x.z() > spec.height) continue;  // trimmed to the bed height
+    if (trim && x.z() > spec.height) continue;  // trimmed to the bed height
     const Index k = p.add(x, s.radius, m.density, m.kn, m.ks, m.friction);
     p.id[k] = s.id;
     if (f.has_motion) {
@@ -56,7 +56,7 @@ BedFile read_particles(const std::string& path, const BedSpec& spec, Data& d, st
     }
     line_of.push_back(s.line);
   }
-  if (p.size() == 0) throw std::runtime_error(path + ": no sphere in the bed (below its height)");
+  if (p.size() == 0) throw std::runtime_error(path + ": no sphere in the bed" + (trim ? " (below its height)" : ""));
   return f;
 }
 
@@ -104,33 +104,39 @@ void read_bonds(const std::string& file, const BedFile& bed, const std::unordere
   add_bonds(file, ids, t.line, 0, bed, index_of, d);
 }
 
-void read_contacts(const std::string& file, const std::unordered_map<Index, Index>& index_of, Data& d) {
+// Contact springs by sphere id; a contact of a sphere trimmed above the bed height goes with it.
+void read_contacts(const std::string& file, const BedFile& bed, const std::unordered_map<Index, Index>& index_of, Data& d) {
   const CsvTable t = read_csv(file, {{"kind", "id_i", "other", "shear_x", "shear_y", "shear_z", "normal_force"}});
   std::map<std::pair<Index, Index>, std::size_t> pair_at, wall_at;
   for (std::size_t k = 0; k < d.pairs.size(); ++k) pair_at[{d.pairs.i[k], d.pairs.j[k]}] = k;
   for (std::size_t k = 0; k < d.wall_contacts.size(); ++k) wall_at[{d.wall_contacts.particle[k], d.wall_contacts.wall[k]}] = k;
+  std::unordered_map<Index, bool> in_file;
+  for (const BedFileSphere& s : bed.spheres) in_file[s.id] = true;
+  constexpr Index trimmed = static_cast<Index>(-1);
   auto sphere = [&](std::size_t r, std::size_t c) {
     const auto it = index_of.find(t.id(r, c));
-    if (it == index_of.end()) fail_at(file, t.line[r], "contact of sphere " + t.rows[r][c] + ", which is not in the bed");
-    return it->second;
+    if (it != index_of.end()) return it->second;
+    if (in_file.count(t.id(r, c))) return trimmed;
+    fail_at(file, t.line[r], "contact of sphere " + t.rows[r][c] + ", which is not in the bed");
   };
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     const Vec3 shear(t.number(r, 3), t.number(r, 4), t.number(r, 5));
     const double normal = t.number(r, 6);
+    const bool pair = t.rows[r][0] == "pair";
+    if (!pair && t.rows[r][0] != "wall") fail_at(file, t.line[r], "kind '" + t.rows[r][0] + "' is neither pair nor wall");
     const Index i = sphere(r, 1);
-    if (t.rows[r][0] == "pair") {
+    if (i == trimmed || (pair && sphere(r, 2) == trimmed)) continue;
+    if (pair) {
       const Index j = sphere(r, 2);
       const auto it = pair_at.find({std::min(i, j), std::max(i, j)});
       if (it == pair_at.end()) fail_at(file, t.line[r], "spheres " + t.rows[r][1] + " and " + t.rows[r][2] + " are not in reach of each other");
       d.pairs.shear[it->second] = shear;
       d.pairs.normal_force[it->second] = normal;
-    } else if (t.rows[r][0] == "wall") {
+    } else {
       const auto it = wall_at.find({i, static_cast<Index>(t.id(r, 2))});
       if (it == wall_at.end()) fail_at(file, t.line[r], "sphere " + t.rows[r][1] + " is not in reach of wall " + t.rows[r][2]);
       d.wall_contacts.shear[it->second] = shear;
       d.wall_contacts.normal_force[it->second] = normal;
-    } else {
-      fail_at(file, t.line[r], "kind '" + t.rows[r][0] + "' is neither pair nor wall");
     }
   }
 }
@@ -145,17 +151,18 @@ std::string bed_file_contents(const std::string& path) {
   return text;
 }
 
-Data import_bed(const std::string& path, const BedSpec& spec, const Model& model) {
+Data import_bed(const std::string& path, const BedSpec& spec, const Model& model, BedTrim trim) {
   Data d;
   std::vector<std::size_t> line_of;
-  const BedFile bed = read_particles(path, spec, d, line_of);
+  const std::string bonds = bed_bonds_file(path), contacts = bed_contacts_file(path);
+  const bool trimmed = trim == BedTrim::height || (trim == BedTrim::automatic && !fs::exists(contacts));
+  const BedFile bed = read_particles(path, spec, trimmed, d, line_of);
   std::unordered_map<Index, Index> index_of;
   for (std::size_t k = 0; k < d.particles.size(); ++k) index_of[d.particles.id[k]] = static_cast<Index>(k);
   Model lists = model;
   lists.reorder_every_steps = 0;  // (the file's order is the bed's: kept)
   update_neighbors(lists, d);
   check_overlaps(path, d, line_of);
-  const std::string bonds = bed_bonds_file(path), contacts = bed_contacts_file(path);
   if (bed.has_bonds) {  // a data file's Bonds section
     add_bonds(bed.path, bed.bonds, bed.bond_line, bed.id_offset, bed, index_of, d);
     update_neighbors(lists, d);
@@ -168,7 +175,7 @@ Data import_bed(const std::string& path, const BedSpec& spec, const Model& model
     d.lists_stale = true;
     update_neighbors(lists, d);
   }
-  if (fs::exists(contacts)) read_contacts(contacts, index_of, d);
+  if (fs::exists(contacts)) read_contacts(contacts, bed, index_of, d);
   return d;
 }
 

@@ -10,6 +10,14 @@
 
 namespace soilbin {
 
+// Which spheres of a bed file above `[bed] height` are trimmed ([bed] from_trim):
+//  automatic: none when the file brings its contact springs (the contacts file beside it: a
+//             settled bed of soilbin's, whose surface may lie a little above the height it was
+//             trimmed to before its last settling), every one otherwise;
+//  height:    every sphere whose centre lies above the height;
+//  none:      none.
+enum class BedTrim { automatic, height, none };
+
 // The bytes of the bed's files (the particles, and the bonds and contacts files if present),
 // which key the cache.
 std::string bed_file_contents(const std::string& path);
@@ -18,7 +26,8 @@ std::string bed_file_contents(const std::string& path);
 // not above zero, a repeated id, a sphere whose centre is outside the bin, two spheres
 // overlapping by more than half the smaller radius, a bond or contact naming an unknown sphere
 // or spheres that do not touch, are refused with the file, the line and the reason, before any
-// step. Spheres above the bed height are trimmed. `model` holds the walls, damping and bonds.
-Data import_bed(const std::string& path, const BedSpec& spec, const Model& model);
+// step. `trim` says which spheres above the bed height are trimmed, with their bonds and
+// contact springs. `model` holds the walls, damping and bonds.
+Data import_bed(const std::string& path, const BedSpec& spec, const Model& model, BedTrim trim = BedTrim::automatic);
 
 }  // namespace soilbin

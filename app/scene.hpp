@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/bed_import.hpp"
 #include "geometry/subsoiler.hpp"
 #include "sim/bed_builder.hpp"
 #include "sim/model.hpp"
@@ -68,6 +69,7 @@ struct Scene {
   std::string name;
   BedSpec bed;
   std::string bed_from;      // [bed] from: a bed file to read instead of building one (app/bed_import.hpp)
+  BedTrim bed_from_trim = BedTrim::automatic;  // [bed] from_trim: which of its spheres above the height go
   Model model;               // damping, bonds, walls, lists; dt chosen later
   double dt_requested = 0.0; // 0: dt_factor x stability limit
   int threads = 0;           // 0: OpenMP's default

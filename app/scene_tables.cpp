@@ -49,6 +49,14 @@ void read_bed(Table& top, Scene& s, const std::string& path) {
     const std::string dir = path.find('/') == std::string::npos ? "." : path.substr(0, path.rfind('/'));
     s.bed_from = dir + "/" + s.bed_from;
   }
+  const std::string trim = bed.text("from_trim", "auto",
+      {"", "a bed read from a file: the spheres whose centre lies above the bed height are trimmed (height), kept (none), or "
+           "auto: kept when the file brings its contact springs (a settled soilbin bed, exported), trimmed otherwise"},
+      "auto, height, none");
+  if (trim != "auto" && trim != "height" && trim != "none")
+    Table::fail(*bed.raw("from_trim"), "key 'bed.from_trim' = \"" + trim + "\" is not a way of trimming a read bed",
+                "\"auto\", \"height\" or \"none\"");
+  s.bed_from_trim = trim == "height" ? BedTrim::height : trim == "none" ? BedTrim::none : BedTrim::automatic;
   Table making = bed.table("making");
   s.bed.start_fraction = making.number("start_fraction", s.bed.start_fraction, 0.01, 0.30, {"", "solid fraction of the random fill before radius expansion"});
   s.bed.expand_steps = static_cast<std::uint64_t>(making.integer("expand_steps", s.bed.expand_steps, 1, 100000000, {"", "steps of the frictionless radius expansion"}));

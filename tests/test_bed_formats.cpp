@@ -13,7 +13,10 @@
 
 #include "app/bed_export.hpp"
 #include "app/bed_file.hpp"
+#include "app/bed_cache.hpp"
 #include "app/bed_import.hpp"
+#include "app/pass.hpp"
+#include "app/scene.hpp"
 #include "tests/cli_helpers.hpp"
 #include "tests/small_bed.hpp"
 
@@ -106,6 +109,8 @@ TEST(BedFormats, ADataFileGivesTheBedTheCsvGivesWithItsOwnBonds) {
   fs::remove(dir / "csv" / "bed.bonds.csv");
   fs::remove(dir / "csv" / "bed.contacts.csv");
   export_bed((dir / "data" / "bed.data").string(), BedFormat::liggghts, d, spec.bin, spec.height);
+  fs::remove(dir / "data" / "bed.bonds.csv");
+  fs::remove(dir / "data" / "bed.contacts.csv");
   const Data from_csv = import_bed((dir / "csv" / "bed.csv").string(), spec, bed.model);
   const Data from_data = import_bed((dir / "data" / "bed.data").string(), spec, bed.model);
   ASSERT_EQ(from_data.particles.size(), from_csv.particles.size());
@@ -157,6 +162,51 @@ TEST(BedFormats, ADataFileGivesTheBedTheCsvGivesWithItsOwnBonds) {
   EXPECT_LT(kept, count);
   EXPECT_EQ(trimmed.bonds.size(), kept);
   fs::remove_all(dir);
+}
+
+// The quick study's own bed, as it is (a few spheres settled a little above the height it was
+// trimmed to), exported and read back as a CSV, a LIGGGHTS data file and a dump, each with the
+// state written beside it: the very pass of the built bed, force.csv to the byte.
+TEST(BedFormats, TheQuickBedReadBackGivesItsPassToTheBitByEveryFormat) {
+  const fs::path root = fs::temp_directory_path() / "soilbin_bed_formats_quick";
+  fs::remove_all(root);
+  Scene scene = load_scene(std::string(SOILBIN_SCENES) + "/quick/T2.toml");
+  scene.cache_dir = (root / "cache").string();
+  scene.figures.snapshots.clear();
+  scene.run.vtk_every = 0.0;
+  const ObtainedBed bed = obtain_bed(scene, scene.model, false, true);
+  const Particles& p = bed.data.particles;
+  const std::size_t above = static_cast<std::size_t>(std::count_if(
+      p.position.begin(), p.position.end(), [&](const Vec3& x) { return x.z() > scene.bed.height; }));
+  ASSERT_GT(above, 0u) << "the quick bed has no sphere above its height: the test no longer covers the trim";
+  for (const char* folder : {"csv", "data", "dump", "bare"}) fs::create_directories(root / folder);
+  export_bed((root / "csv" / "bed.csv").string(), BedFormat::csv, bed.data, scene.bed.bin, scene.bed.height);
+  export_bed((root / "data" / "bed.data").string(), BedFormat::liggghts, bed.data, scene.bed.bin, scene.bed.height);
+  std::ofstream(root / "dump" / "bed.dump") << dump_of(bed.data, scene.bed.bin, false);
+  for (const char* state : {"bed.bonds.csv", "bed.contacts.csv"}) fs::copy_file(root / "csv" / state, root / "dump" / state);
+  fs::copy_file(root / "csv" / "bed.csv", root / "bare" / "bed.csv");
+  fs::copy_file(root / "csv" / "bed.bonds.csv", root / "bare" / "bed.bonds.csv");
+
+  run_pass(scene, (root / "built").string(), true, FolderPolicy::overwrite);
+  const std::string built = soilbin::testing::slurp(root / "built" / "force.csv");
+  ASSERT_GT(built.size(), 10000u);
+  for (const char* file : {"csv/bed.csv", "data/bed.data", "dump/bed.dump"}) {
+    Scene read = scene;
+    read.bed_from = (root / file).string();
+    const std::string out = (root / ("read-" + fs::path(file).parent_path().string())).string();
+    run_pass(read, out, true, FolderPolicy::overwrite);
+    EXPECT_EQ(soilbin::testing::slurp(fs::path(out) / "force.csv"), built) << file;
+  }
+  // Trimmed on request, the spheres above the height go with their bonds and contact springs;
+  // without its contact springs beside it a file is trimmed unless told not to be.
+  const Data trimmed = import_bed((root / "csv" / "bed.csv").string(), scene.bed, scene.model, BedTrim::height);
+  EXPECT_EQ(trimmed.particles.size(), p.size() - above);
+  EXPECT_LT(trimmed.bonds.size(), bed.data.bonds.size());
+  const std::string bare = (root / "bare" / "bed.csv").string();
+  EXPECT_EQ(import_bed(bare, scene.bed, scene.model).particles.size(), p.size() - above);
+  EXPECT_EQ(import_bed(bare, scene.bed, scene.model, BedTrim::none).particles.size(), p.size());
+  EXPECT_EQ(import_bed((root / "csv" / "bed.csv").string(), scene.bed, scene.model).particles.size(), p.size());
+  fs::remove_all(root);
 }
 
 TEST(BedFormats, BadLiggghtsFilesAreRefusedNamingTheLine) {
