@@ -1,4 +1,4 @@
-# The fuzz targets of the two readers of user files. With SOILBIN_FUZZ (clang, the whole tree
+# The fuzz targets of the readers of user files: STL, scenes, beds, studies and sweeps. With SOILBIN_FUZZ (clang, the whole tree
 # instrumented: scripts/fuzz.sh) they link libFuzzer's driver and search for new findings.
 # Otherwise each links replay_main.cpp, and the test suite replays its seed corpus once, under
 # whatever compiler and sanitizers the tree is built with (docs/testing.md).
@@ -9,7 +9,12 @@ add_executable(fuzz_stl fuzz_stl.cpp)
 target_link_libraries(fuzz_stl PRIVATE soilbin_geometry)
 add_executable(fuzz_scene fuzz_scene.cpp)
 target_link_libraries(fuzz_scene PRIVATE soilbin_cli)
-foreach(target stl scene)
+add_executable(fuzz_bed fuzz_bed.cpp)
+target_link_libraries(fuzz_bed PRIVATE soilbin_cli)
+add_executable(fuzz_plan fuzz_plan.cpp)
+target_link_libraries(fuzz_plan PRIVATE soilbin_cli)
+target_compile_definitions(fuzz_plan PRIVATE SOILBIN_FUZZ_SCENES="${PROJECT_SOURCE_DIR}/scenes")
+foreach(target stl scene bed plan)
   soilbin_export_folder(fuzz_${target} PRIVATE fuzz)
   if(SOILBIN_FUZZ)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)

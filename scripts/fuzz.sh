@@ -7,8 +7,8 @@ cd "$(dirname "$0")/.."
 seconds="${1:-60}"
 cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSOILBIN_FUZZ=ON \
   -DSOILBIN_SANITIZE=address,undefined -DSOILBIN_TESTS=OFF -DSOILBIN_BENCH=OFF > /dev/null
-cmake --build build-fuzz -j2 --target fuzz_stl fuzz_scene
-for target in stl scene; do
+cmake --build build-fuzz -j2 --target fuzz_stl fuzz_scene fuzz_bed fuzz_plan
+for target in stl scene bed plan; do
   if [ "$seconds" = 0 ]; then
     ./build-fuzz/fuzz/fuzz_$target -runs=0 "fuzz/corpus/$target"
   else
