@@ -18,8 +18,9 @@ std::string force_csv(const std::vector<ForceRow>& rows);
 class ForceRecorder {
  public:
   // `rows`: those recorded before a checkpoint the run resumes from (none for a fresh run).
-  ForceRecorder(const Data& data, std::string csv_path, std::vector<ForceRow> rows, bool quiet)
-      : data_(data), csv_path_(std::move(csv_path)), rows_(std::move(rows)), progress_(quiet) {}
+  // `window_from`..`window_to`: the stable window (travel of the tip) whose mean is the draft.
+  ForceRecorder(const Data& data, std::string csv_path, std::vector<ForceRow> rows, double window_from,
+                double window_to, bool quiet);
 
   void record(const RunMoment& m);  // a row, and the progress line
   void save() const;                // force.csv as recorded so far (a whole file, written atomically)
@@ -30,7 +31,12 @@ class ForceRecorder {
   const Data& data_;
   std::string csv_path_;
   std::vector<ForceRow> rows_;
+  double window_from_, window_to_;
+  double window_sum_ = 0.0;  // the draft summed over the rows in the window, as summary.json takes it
+  std::size_t window_rows_ = 0;
   Progress progress_;
+
+  void count_in_window(const ForceRow& r);
 };
 
 }  // namespace soilbin

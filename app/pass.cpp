@@ -67,7 +67,8 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, Fold
 
   // The observers, each told where a resumed pass had got to.
   RunStateCheck check(scene);
-  ForceRecorder forces(d, (fs::path(out) / "force.csv").string(), start.progress.rows, quiet);
+  ForceRecorder forces(d, (fs::path(out) / "force.csv").string(), start.progress.rows, scene.run.stable_from,
+                       scene.run.stable_to, quiet);
   SnapshotWriter snapshots(scene, tool, d, start.bonds_at_start, out,
                            static_cast<std::size_t>(start.progress.snapshots_done));
   VtkFrames frames(scene, tool, d, start.bonds_at_start, out, start.progress.next_vtk, resume);

@@ -41,6 +41,8 @@ add_executable(soilbin_tests
   test_scene_keys.cpp
   test_resources.cpp
   test_cluster.cpp
+  test_readme.cpp
+  test_console.cpp
 )
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO_TESTS REQUIRED IMPORTED_TARGET cairo)
