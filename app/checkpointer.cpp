@@ -13,24 +13,38 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The blob: step, dt, next_vtk, snapshots_done; then the state check's record behind a tag
+// (a checkpoint of an earlier version has none: its pass resumes with the checks afresh);
+// then the force rows.
+constexpr char kChecksTag[8] = {'s', 't', 'a', 't', 'e', 'v', '1', '\0'};
+
 std::string encode(const PassProgress& p) {
   std::string out(reinterpret_cast<const char*>(&p.step), sizeof p.step);
   out.append(reinterpret_cast<const char*>(&p.dt), sizeof p.dt);
   out.append(reinterpret_cast<const char*>(&p.next_vtk), sizeof p.next_vtk);
   out.append(reinterpret_cast<const char*>(&p.snapshots_done), sizeof p.snapshots_done);
+  out.append(kChecksTag, sizeof kChecksTag);
+  out.append(reinterpret_cast<const char*>(&p.checks), sizeof p.checks);
   out.append(reinterpret_cast<const char*>(p.rows.data()), p.rows.size() * sizeof(ForceRow));
   return out;
 }
 
 PassProgress decode(const std::string& blob, const std::string& path) {
   PassProgress p;
-  const std::size_t head = sizeof p.step + 3 * sizeof(double);
-  if (blob.size() < head || (blob.size() - head) % sizeof(ForceRow) != 0)
-    throw std::runtime_error("checkpoint " + path + ": not a checkpoint of a pass");
+  std::size_t head = sizeof p.step + 3 * sizeof(double);
+  if (blob.size() < head) throw std::runtime_error("checkpoint " + path + ": not a checkpoint of a pass");
   std::memcpy(&p.step, blob.data(), sizeof p.step);
   std::memcpy(&p.dt, blob.data() + sizeof p.step, sizeof p.dt);
   std::memcpy(&p.next_vtk, blob.data() + sizeof p.step + sizeof p.dt, sizeof p.next_vtk);
   std::memcpy(&p.snapshots_done, blob.data() + sizeof p.step + 2 * sizeof(double), sizeof p.snapshots_done);
+  const std::size_t with_checks = head + sizeof kChecksTag + sizeof p.checks;
+  if (blob.size() >= with_checks && std::memcmp(blob.data() + head, kChecksTag, sizeof kChecksTag) == 0 &&
+      (blob.size() - with_checks) % sizeof(ForceRow) == 0) {
+    std::memcpy(static_cast<void*>(&p.checks), blob.data() + head + sizeof kChecksTag, sizeof p.checks);
+    p.has_checks = true;
+    head = with_checks;
+  }
+  if ((blob.size() - head) % sizeof(ForceRow) != 0) throw std::runtime_error("checkpoint " + path + ": not a checkpoint of a pass");
   p.rows.resize((blob.size() - head) / sizeof(ForceRow));
   if (!p.rows.empty()) std::memcpy(static_cast<void*>(p.rows.data()), blob.data() + head, blob.size() - head);
   return p;

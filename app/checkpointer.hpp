@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "app/force_recorder.hpp"
+#include "app/run_state_check.hpp"
 #include "app/run_driver.hpp"
 #include "app/scene.hpp"
 
@@ -26,6 +27,8 @@ struct ResumableError : std::runtime_error {
 struct PassProgress {
   std::uint64_t step = 0;
   double dt = 0.0, next_vtk = 0.0, snapshots_done = 0.0;
+  RunStateRecord checks;       // what the state check had found
+  bool has_checks = false;     // false from a checkpoint written before they were kept
   std::vector<ForceRow> rows;
 };
 

@@ -67,13 +67,14 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, Fold
 
   // The observers, each told where a resumed pass had got to.
   RunStateCheck check(scene);
+  if (start.progress.has_checks) check.restore(start.progress.checks);
   ForceRecorder forces(d, (fs::path(out) / "force.csv").string(), start.progress.rows, scene.run.stable_from,
                        scene.run.stable_to, quiet);
   SnapshotWriter snapshots(scene, tool, d, start.bonds_at_start, out,
                            static_cast<std::size_t>(start.progress.snapshots_done));
   VtkFrames frames(scene, tool, d, start.bonds_at_start, out, start.progress.next_vtk, resume);
   checkpointer.save_with(d, [&](std::uint64_t s) {
-    return PassProgress{s, model.dt, frames.next_tip(), static_cast<double>(snapshots.done()), forces.rows()};
+    return PassProgress{s, model.dt, frames.next_tip(), static_cast<double>(snapshots.done()), check.record(), true, forces.rows()};
   });
 
   // Within a step the events come in this order, so a checkpoint holds the step's row and

@@ -117,6 +117,11 @@ nlohmann::ordered_json study_json(const Study& s, const std::vector<CalibrationR
   replicates(at, at_chosen);
   at["relative_error"] = or_null(!s.procedure_check, relative_error(at_chosen.draft.mean, s.measured));
   t3["at_chosen"] = at;
+  if (!s.full_scale_study.empty()) {
+    const FullScaleCalibration& c = s.full_scale_calibration;
+    t3["full_scale"] = {{"study", s.full_scale_source}, {"parameter", c.parameter}, {"chosen", c.chosen},
+                        {"draft_N", c.draft}, {"draft_se_N", or_null(c.seeds > 1, c.se)}, {"n_seeds", c.seeds}};
+  }
   j["table3"] = t3;
   nlohmann::ordered_json t4 = nlohmann::ordered_json::array();
   for (std::size_t k = 0; k < s.points.size() && k < points.size(); ++k) {
@@ -128,7 +133,11 @@ nlohmann::ordered_json study_json(const Study& s, const std::vector<CalibrationR
     replicates(row, r);
     row["measured_N"] = p.measured;
     row["relative_error"] = or_null(!s.procedure_check, relative_error(r.draft.mean, p.measured));
-    if (s.procedure_check) row["full_scale_N"] = or_null(p.full_scale > 0, p.full_scale);
+    if (s.procedure_check) {
+      row["full_scale_N"] = or_null(p.full_scale > 0, p.full_scale);
+      row["full_scale_se_N"] = or_null(p.full_scale_seeds > 1, p.full_scale_se);
+      row["full_scale_seeds"] = or_null(p.full_scale_seeds > 0, static_cast<double>(p.full_scale_seeds));
+    }
     row["paper_N"] = p.paper > 0 ? nlohmann::ordered_json(p.paper) : nlohmann::ordered_json(nullptr);
     row["paper_relative_error"] =
         p.paper > 0 ? nlohmann::ordered_json(relative_error(p.paper, p.measured)) : nlohmann::ordered_json(nullptr);
@@ -166,6 +175,13 @@ void write_table3(std::ostringstream& md, const Study& s, const std::vector<Cali
          << f("%.0f", r.draft_std) << " | "
          << (i < s.full_scale_values.size() ? f("%.0f", s.full_scale_values[i]) : std::string("-")) << " | "
          << (r.paper > 0 ? f("%.0f", r.paper) : "-") << " |\n";
+    }
+    if (!s.full_scale_study.empty()) {
+      const FullScaleCalibration& c = s.full_scale_calibration;
+      md << "\nAt full scale the study beside this one calibrates " << c.parameter << " instead: it chose "
+         << f("%.4g", c.chosen) << ", where the calibration tool draws **" << f("%.0f", c.draft) << " N"
+         << (c.seeds > 1 ? " +- " + f("%.0f", c.se) + " N (standard error over " + std::to_string(c.seeds) + " bed seeds)" : std::string())
+         << "** against the measured " << f("%.0f", s.measured) << " N (the full-scale study named under Table 4).\n";
     }
     md << "\nThe procedure's choice: **" << s.parameter << " = " << f("%.3g", chosen)
        << unit_after << "** (the draft nearest the measured one; on a scaled bed this only exercises the procedure).\n\n"
@@ -207,9 +223,12 @@ void write_table4(std::ostringstream& md, const Study& s, const std::vector<Repl
        << "|---|---|---|---|---|---|\n";
     for (std::size_t k = 0; k < s.points.size(); ++k) {
       const StudyPoint& p = s.points[k];
+      const std::string full = p.full_scale <= 0 ? "-"
+                               : p.full_scale_seeds > 1
+                                   ? f("%.0f", p.full_scale) + " +- " + f("%.0f", p.full_scale_se) + " (" + std::to_string(p.full_scale_seeds) + " seeds)"
+                                   : f("%.0f", p.full_scale);
       md << "| " << p.name << " | " << f("%.0f", points[k].draft.mean) << " | " << f("%.0f", points[k].passes[0].draft_std)
-         << " | " << (p.full_scale > 0 ? f("%.0f", p.full_scale) : "-") << " | " << f("%.0f", p.measured) << " | "
-         << (p.paper > 0 ? f("%.0f", p.paper) : "-") << " |\n";
+         << " | " << full << " | " << f("%.0f", p.measured) << " | " << (p.paper > 0 ? f("%.0f", p.paper) : "-") << " |\n";
     }
     md << "\nFull scale: " << (s.full_scale_source.empty() ? std::string("not given") : s.full_scale_source) << ".\n";
     return;

@@ -63,4 +63,19 @@ void RunStateCheck::at_step(const Model& model, const Data& data, std::uint64_t 
   }
 }
 
+RunStateRecord RunStateCheck::record() const {
+  return {checks_, last_sound_, fastest_step_, limit_checks_, lowest_limit_step_, fastest_, lowest_limit_, above_ ? 1u : 0u};
+}
+
+void RunStateCheck::restore(const RunStateRecord& r) {
+  checks_ = r.checks;
+  last_sound_ = r.last_sound;
+  fastest_step_ = r.fastest_step;
+  limit_checks_ = r.limit_checks;
+  lowest_limit_step_ = r.lowest_limit_step;
+  fastest_ = r.fastest;
+  lowest_limit_ = r.lowest_limit;
+  above_ = r.above != 0;
+}
+
 }  // namespace soilbin

@@ -29,6 +29,14 @@ double check_run_state(const Scene& scene, const Data& data, std::uint64_t step)
 // and a tool presses contacts together. The lowest limit seen is kept, and the first time the
 // step lies above it a warning says so on stderr (the run goes on: the limit is a bound for
 // the worst mode, and the draft is the user's to judge).
+// What the check has found so far, as a checkpoint carries it (a resumed pass reports what the
+// whole pass saw, not only its own part).
+struct RunStateRecord {
+  std::uint64_t checks = 0, last_sound = 0, fastest_step = 0, limit_checks = 0, lowest_limit_step = 0;
+  double fastest = 0.0, lowest_limit = 0.0;
+  std::uint64_t above = 0;  // (0 or 1: a plain layout, copied as bytes)
+};
+
 class RunStateCheck {
  public:
   RunStateCheck(const Scene& scene, std::uint64_t every = 100, std::uint64_t limit_every = 1000)
@@ -44,6 +52,9 @@ class RunStateCheck {
   double lowest_limit() const { return lowest_limit_; }  // s; 0 before the first look
   std::uint64_t lowest_limit_at_step() const { return lowest_limit_step_; }
   bool step_above_limit() const { return above_; }  // at some look, dt > the limit then
+
+  RunStateRecord record() const;
+  void restore(const RunStateRecord& r);
 
  private:
   const Scene& scene_;

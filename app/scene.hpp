@@ -129,6 +129,15 @@ struct StudyPoint {
   double measured = 0.0;     // measured draft, N
   double paper = 0.0;        // the paper's simulated drafts, N (0: none)
   double full_scale = 0.0;   // a procedure check's full-scale soilbin draft to stand beside, N (0: none)
+  double full_scale_se = 0.0;      // its standard error over bed seeds, N (0: one seed, or not given)
+  std::size_t full_scale_seeds = 0;  // its bed seeds (0: not given)
+};
+
+// A full-scale study's result at its chosen value, for a procedure check's calibration table.
+struct FullScaleCalibration {
+  std::string parameter;
+  double chosen = 0.0, draft = 0.0, se = 0.0;
+  std::size_t seeds = 0;
 };
 
 struct Study {
@@ -155,6 +164,8 @@ struct Study {
   bool procedure_check = false;
   std::string full_scale_source;           // where the full-scale numbers come from (date, command)
   std::vector<double> full_scale_values;   // full-scale soilbin drafts of the calibration sweep
+  std::string full_scale_study;            // a full-scale study.json the points' full-scale drafts come from
+  FullScaleCalibration full_scale_calibration;  // from it: its calibration at its chosen value
 };
 
 Study load_study(const std::string& path);

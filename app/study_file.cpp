@@ -3,10 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <cstdint>
 #include <limits>
 #include <set>
 #include <sstream>
+
+#include <nlohmann/json.hpp>
 
 #include "app/scene.hpp"
 #include "app/toml_overlay.hpp"
@@ -36,6 +39,38 @@ void flatten(const toml::value& table, const std::string& prefix, std::string& o
       flatten(v, prefix + k + ".", out);
     else
       out += prefix + k + " = " + (v.is_floating() ? toml_number(v.as_floating()) : toml::format(v)) + "\n";
+  }
+}
+
+// A procedure check's full-scale column from a study.json soilbin wrote (`full_scale_study`,
+// relative to the study): each point's draft with its standard error over the seeds, and the
+// calibration at its chosen value. A point it lacks, or a file that is not such a study.json,
+// is an error naming the key.
+void read_full_scale_study(Table& top, const std::string& path, Study& s) {
+  const toml::value& key = *top.raw("full_scale_study");
+  s.full_scale_study = beside(path, top.text("full_scale_study", ""));
+  if (!s.procedure_check) Table::fail(key, "full_scale_study is for a procedure check", "set procedure_check = true, or remove it");
+  std::ifstream in(s.full_scale_study);
+  if (!in) Table::fail(key, "full_scale_study: cannot open " + s.full_scale_study, "a study.json written by `soilbin study`");
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    const nlohmann::json& at = j.at("table3").at("at_chosen");
+    s.full_scale_calibration = {j.at("parameter").get<std::string>(), j.at("table3").at("chosen").get<double>(),
+                                at.at("draft_N").get<double>(), at.at("draft_se_N").is_null() ? 0.0 : at.at("draft_se_N").get<double>(),
+                                at.at("n_seeds").get<std::size_t>()};
+    for (StudyPoint& p : s.points) {
+      if (p.full_scale > 0)
+        Table::fail(key, "[points." + p.name + "] full_scale and full_scale_study both give its full-scale draft", "keep one");
+      const auto row = std::find_if(j.at("table4").begin(), j.at("table4").end(),
+                                    [&](const nlohmann::json& r) { return r.at("point").get<std::string>() == p.name; });
+      if (row == j.at("table4").end())
+        Table::fail(key, "full_scale_study " + s.full_scale_study + " has no point " + p.name, "a study of the same points");
+      p.full_scale = row->at("draft_N").get<double>();
+      p.full_scale_se = row->at("draft_se_N").is_null() ? 0.0 : row->at("draft_se_N").get<double>();
+      p.full_scale_seeds = row->at("n_seeds").get<std::size_t>();
+    }
+  } catch (const nlohmann::json::exception& e) {
+    Table::fail(key, "full_scale_study " + s.full_scale_study + " is not a study.json soilbin wrote: " + e.what(), "");
   }
 }
 
@@ -97,6 +132,7 @@ Study load_study(const std::string& path) {
     s.points.push_back(sp);
   }
   points.finish();
+  if (top.has("full_scale_study")) read_full_scale_study(top, path, s);
   if (const toml::value* set = top.raw("set")) {
     top.table("set");  // read: its keys are checked as scene keys below
     if (!set->is_table()) Table::fail(*set, "[set] must be a table", "scene keys laid over every scene of the study");

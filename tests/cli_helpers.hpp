@@ -59,10 +59,10 @@ inline int wait_for(pid_t pid) {
 }
 
 // A pass's summary.json without what depends on the clock and the process (for comparing a
-// resumed pass with an uninterrupted one).
+// resumed pass with an uninterrupted one). The state checks stay: a resumed pass must have seen
+// the lowest stability limit, the fastest particle and the step above the limit the whole one saw.
 inline nlohmann::json without_timing(nlohmann::json j) {
-  for (const char* key : {"wall_seconds", "bed_cached", "threads", "seconds_by_stage", "seconds_in_list_builds",
-                          "state_checks"})
+  for (const char* key : {"wall_seconds", "bed_cached", "threads", "seconds_by_stage", "seconds_in_list_builds"})
     j.erase(key);
   return j;
 }

@@ -249,7 +249,11 @@ TEST(BedFormats, BadLiggghtsFilesAreRefusedNamingTheLine) {
 // Where LIGGGHTS is installed (bench/peer/run.sh installs it; CI does not), it reads the
 // exported data file and steps it: the file is one LIGGGHTS accepts, not only one that looks right.
 TEST(BedFormats, LiggghtsReadsTheExportedDataFile) {
-  if (std::system("command -v liggghts > /dev/null 2>&1") != 0) GTEST_SKIP() << "no liggghts on PATH";
+  if (std::system("command -v liggghts > /dev/null 2>&1") != 0) {
+    // (.ci/run installs it and sets SOILBIN_REQUIRE_PEERS: there a missing peer is a failure)
+    if (std::getenv("SOILBIN_REQUIRE_PEERS")) FAIL() << "no liggghts on PATH, and SOILBIN_REQUIRE_PEERS is set";
+    GTEST_SKIP() << "no liggghts on PATH (apt-get install liggghts)";
+  }
   const soilbin::testing::SmallBed bed = soilbin::testing::quick_small_bed(2000);
   const BinSpec bin = soilbin::testing::small_bed_spec().bin;
   const fs::path dir = fs::temp_directory_path() / "soilbin_bed_formats_liggghts";

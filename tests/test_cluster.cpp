@@ -1,8 +1,10 @@
-// The SLURM scripts (scripts/slurm/): they parse (bash -n), and submit.sh submits a study's
+// The SLURM scripts (scripts/slurm/): study.sbatch, run as an array task runs that task's case
+// and nothing else, and run without an index collects the tables; submit.sh submits a study's
 // stages in the order its cases need, each after the one before (a stand-in `sbatch` on the
 // PATH records the submissions and hands out job numbers).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -58,9 +60,47 @@ int submit(const fs::path& root, const std::string& args) {
 
 }  // namespace
 
-TEST(Cluster, TheScriptsParse) {
-  for (const char* script : {"study.sbatch", "submit.sh"})
-    EXPECT_EQ(shell("bash -n " + (kScripts / script).string()), 0) << script;
+// study.sbatch as SLURM runs it: an array task with SLURM_ARRAY_TASK_ID, the collection without.
+int sbatch_task(const fs::path& root, const std::string& task, const std::string& args) {
+  const std::string env = task.empty() ? "env -u SLURM_ARRAY_TASK_ID" : "env SLURM_ARRAY_TASK_ID=" + task;
+  return shell(env + " SLURM_CPUS_PER_TASK=1 SOILBIN=" + SOILBIN_EXE + " " + (kScripts / "study.sbatch").string() + " " +
+               args + " > " + (root / "said").string() + " 2>&1");
+}
+
+// The folders of a study's cases that hold a finished pass (summary.json), relative to `out`.
+std::vector<std::string> finished_cases(const fs::path& out) {
+  std::vector<std::string> found;
+  if (!fs::exists(out)) return found;
+  for (const auto& e : fs::recursive_directory_iterator(out))
+    if (e.path().filename() == "summary.json") found.push_back(fs::relative(e.path().parent_path(), out).string());
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
+TEST(Cluster, AnArrayTaskRunsItsCaseAndTheCollectionWritesTheTables) {
+  const fs::path root = fresh_root("cluster_task");
+  // Three cases: the sweep's two values of the calibration (0, 1) and the point (2).
+  std::ofstream(root / "study.toml") << "name = \"cluster task\"\n"
+                                     << "[calibration]\nscene = \"tiny.toml\"\nparameter = \"tool.friction\"\n"
+                                     << "values = [0.2, 0.5]\nmeasured = 50.0\n"
+                                     << "[points.P]\nscene = \"tiny.toml\"\nmeasured = 10.0\n";
+  const std::string args = "study " + (root / "study.toml").string() + " --out " + (root / "out").string();
+  EXPECT_NE(sbatch_task(root, "", "bogus " + args), 0) << "a command the script does not know";
+  ASSERT_EQ(sbatch_task(root, "1", args), 0) << slurp(root / "said");
+  const std::vector<std::string> after_one = finished_cases(root / "out");
+  ASSERT_EQ(after_one.size(), 1u) << "task 1 ran one case";
+  EXPECT_NE(after_one[0].find("0.5"), std::string::npos) << "case 1 is the sweep's second value: " << after_one[0];
+  EXPECT_FALSE(fs::exists(root / "out" / "report.md"));
+  // The collection before every case is done says which are missing and writes no tables.
+  EXPECT_NE(sbatch_task(root, "", args), 0);
+  EXPECT_NE(slurp(root / "said").find("0"), std::string::npos) << slurp(root / "said");
+  EXPECT_FALSE(fs::exists(root / "out" / "report.md"));
+  for (const char* task : {"0", "2"}) ASSERT_EQ(sbatch_task(root, task, args), 0) << task << ": " << slurp(root / "said");
+  EXPECT_EQ(finished_cases(root / "out").size(), 3u);
+  ASSERT_EQ(sbatch_task(root, "", args), 0) << slurp(root / "said");
+  EXPECT_TRUE(fs::exists(root / "out" / "report.md"));
+  EXPECT_TRUE(fs::exists(root / "out" / "study.json"));
+  EXPECT_EQ(finished_cases(root / "out").size(), 3u) << "the collection runs nothing";
 }
 
 TEST(Cluster, AStudyIsSubmittedInTheOrderItsCasesNeed) {

@@ -177,15 +177,25 @@ TEST(ImplicitDashpots, LiftTheDashpotsLimitOnTheTimeStep) {
   EXPECT_GT(limits.dashpots, 1e299);
   EXPECT_NEAR(limits.stable / limits.estimate, std::sqrt(0.4), 1e-12);  // the rotational spring's
   EXPECT_NO_THROW(choose_time_step(m, d, 0.4, 0.0));
-  // Centred, half of each particle's own dashpots stays on the lagged velocity: the limit lies
-  // between the lagged one and the springs'.
+  // Centred, half of each particle's own dashpots stays on the lagged velocity. The closed form
+  // (docs/physics.md): a lone sphere is given six contacts with its own kind, each a spring
+  // kn/2 (two in series) and a dashpot 2 beta sqrt(kn/2 m/2) (the reduced mass m/2); its
+  // rotation, of inertia 0.4 m r^2, carries them at the arm r. Each mode steps stably while
+  // K/M dt^2 + 2 (1 - theta) C/M dt < 2 (the Gershgorin bound on the coupled modes), and the
+  // rotation is the tighter: dt = (sqrt(c^2 + 2 k) - c) / k with k = K/I, c = (1 - theta) C/I.
+  m.damping.shear_mass_with_rotation = false;  // (the shear dashpot on the reduced mass too)
+  const double r = 0.01, mass = 2760 * 4.0 / 3.0 * M_PI * r * r * r, inertia = 0.4 * mass * r * r;
+  const double k_turn = 6 * (1.1e4 / 2) * r * r / inertia, c_turn = 6 * 2 * 0.5 * std::sqrt(1.1e4 / 2 * mass / 2) * r * r / inertia;
+  auto closed_form = [&](double lagged_share) {
+    const double c = lagged_share * c_turn;
+    return (std::sqrt(c * c + 2 * k_turn) - c) / k_turn;
+  };
+  for (const double weight : {0.5, 0.75}) {
+    m.damping.implicit_weight = weight;
+    EXPECT_NEAR(time_step_limits(m, d).dashpots, closed_form(1 - weight), 1e-12 * closed_form(1 - weight)) << weight;
+  }
   m.damping.implicit_dashpots = false;
-  const double lagged = time_step_limits(m, d).dashpots;
-  m.damping.implicit_dashpots = true;
-  m.damping.implicit_weight = 0.5;
-  const double centred = time_step_limits(m, d).dashpots;
-  EXPECT_GT(centred, 1.2 * lagged);
-  EXPECT_LT(centred, 2.0 * lagged);
+  EXPECT_NEAR(time_step_limits(m, d).dashpots, closed_form(1.0), 1e-12 * closed_form(1.0)) << "lagged";
 }
 
 // The increment solves (M + theta dt D) dx = dt (force, torque) for a block with every coupling:

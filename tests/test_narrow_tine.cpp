@@ -41,7 +41,18 @@ TEST(NarrowTine, WallFrictionRaisesThePassiveForce) {
     }
     return least;
   };
-  EXPECT_GT(least_horizontal(15.0), 1.2 * least_horizontal(0.0));
+  // Coulomb's passive force on a vertical wall under a level surface, P = Kp gamma d^2 / 2 at
+  // delta to the wall's normal, Kp = cos^2 phi / (cos delta (1 - sqrt(sin(phi + delta) sin phi / cos delta))^2):
+  // the wedge's least N_gamma is Kp / 2, its horizontal part Kp cos(delta) / 2.
+  auto coulomb_horizontal = [](double phi_deg, double delta_deg) {
+    const double phi = phi_deg * kPi / 180.0, delta = delta_deg * kPi / 180.0;
+    const double root = 1.0 - std::sqrt(std::sin(phi + delta) * std::sin(phi) / std::cos(delta));
+    return 0.5 * std::cos(phi) * std::cos(phi) / (std::cos(delta) * root * root) * std::cos(delta);
+  };
+  EXPECT_NEAR(coulomb_horizontal(30.0, 0.0), 1.5, 1e-12) << "Rankine's Kp = 3 for a smooth wall";
+  for (double delta : {0.0, 5.0, 10.0, 15.0, 20.0})
+    EXPECT_NEAR(least_horizontal(delta), coulomb_horizontal(30.0, delta), 1e-4 * coulomb_horizontal(30.0, delta)) << delta;
+  EXPECT_GT(least_horizontal(15.0), least_horizontal(0.0));
 }
 
 TEST(NarrowTine, LateralDraftIsTheIntegralOfBromsPressure) {
@@ -67,11 +78,19 @@ TEST(NarrowTine, CriticalDepthMakesTheSumLeast) {
   // A narrow tine this deep (d / w = 12) fails laterally over part of its depth.
   EXPECT_LT(e.critical_depth, t.depth);
   EXPECT_LT(e.draft, crescent_draft(t, s).draft);
-  for (double dc : {0.5 * e.critical_depth, std::fmin(t.depth, 1.5 * e.critical_depth)}) {
+  // Scanned over the whole depth on a grid five times finer than the estimate's own, the sum's
+  // least lies within one of the estimate's steps (d / 200) of its critical depth, and is its
+  // draft within the grid's second-order error.
+  double least = INFINITY, least_at = 0.0;
+  for (int i = 1; i <= 1000; ++i) {
     Tine upper = t;
-    upper.depth = dc;
-    EXPECT_GE(crescent_draft(upper, s).draft + lateral_draft(t, s, dc), e.draft * (1 - 1e-12));
+    upper.depth = t.depth * i / 1000.0;
+    const double sum = crescent_draft(upper, s).draft + lateral_draft(t, s, upper.depth);
+    if (sum < least) { least = sum; least_at = upper.depth; }
   }
+  EXPECT_NEAR(least_at, e.critical_depth, t.depth / 200.0);
+  EXPECT_NEAR(least, e.draft, 1e-3 * e.draft);
+  EXPECT_LE(least, e.draft * (1 + 1e-12)) << "the finer grid holds the coarser one's points";
   // Deeper draws more; a stronger soil draws more.
   Tine deeper = t;
   deeper.depth = 0.4;

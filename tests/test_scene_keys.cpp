@@ -111,15 +111,24 @@ TEST(SceneKeys, SceneCommandShowsEveryKeyWithItsOrigin) {
 // `soilbin tool --set` builds the tool of the scene with the settings over it: a thicker shank
 // meets more soil, and a key the reader does not know is refused.
 TEST(SceneKeys, ToolCommandTakesSettings) {
-  auto frontal_area = [](const std::string& settings) {
+  auto frontal_area = [](const std::string& scene, const std::string& settings) {
     const fs::path out = fs::path(SOILBIN_TEST_OUT) / "tool_settings.json";
-    const std::string cmd = std::string(SOILBIN_EXE) + " tool " + SOILBIN_SCENES + "/paper/T2.toml --json " + settings +
+    const std::string cmd = std::string(SOILBIN_EXE) + " tool " + SOILBIN_SCENES + "/" + scene + " --json " + settings +
                             " > " + out.string();
     EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
     return nlohmann::json::parse(slurp(out))["frontal_area"].get<double>();
   };
-  const double base = frontal_area(""), thick = frontal_area("--set tool.shape.s=0.04");
-  EXPECT_NEAR(base, 0.01024, 1e-4);  // 102.4 cm2 (docs/fidelity.md)
+  // A flat blade's outline below the surface is its width times the depth, at any rake:
+  // 60 mm x 300 mm, then each setting on the command line changes it as that says.
+  EXPECT_NEAR(frontal_area("fidelity/blade.toml", ""), 0.060 * 0.30, 1e-9);
+  EXPECT_NEAR(frontal_area("fidelity/blade.toml", "--set tool.shape.blade_width=0.09"), 0.090 * 0.30, 1e-9);
+  EXPECT_NEAR(frontal_area("fidelity/blade.toml", "--set tool.depth=0.2 --set tool.shape.blade_rake=45"), 0.060 * 0.20, 1e-9);
+  // T2: a regression reference, not a derivation (102.4 cm2, `soilbin tool scenes/paper/T2.toml
+  // --json` since session 15, docs/fidelity.md "Draft per frontal area"); a thicker shank widens
+  // the outline where the shank is below the surface, above the 30 mm point.
+  const double base = frontal_area("paper/T2.toml", ""), thick = frontal_area("paper/T2.toml", "--set tool.shape.s=0.04");
+  EXPECT_NEAR(base, 0.01024, 1e-4);
   EXPECT_GT(thick, base + 0.002) << "a 40 mm shank is wider than the 30 mm point below the surface";
+  EXPECT_LT(thick, base + 0.010 * 0.35) << "no wider than 10 mm more over the whole depth";
   EXPECT_NE(soilbin::testing::run_soilbin("tool " + std::string(SOILBIN_SCENES) + "/paper/T2.toml --set tool.shape.ss=0.04"), 0);
 }

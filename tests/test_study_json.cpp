@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <algorithm>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -25,6 +26,7 @@ using soilbin::testing::slurp;
 
 // A finished pass as the study reads it back: summary.json, a force.csv of a few rows and the
 // case.json that ties it to its scene (the study's scene for that case, so it is not stale).
+// The rows alternate draft + sd and draft - sd: their mean is `draft`, their sd `sd`, as the summary says.
 void fake_pass(const fs::path& dir, double draft, double sd, double vertical, const soilbin::Scene& scene) {
   fs::create_directories(dir);
   nlohmann::ordered_json record;
@@ -35,7 +37,7 @@ void fake_pass(const fs::path& dir, double draft, double sd, double vertical, co
   j["draft_std"] = sd;
   j["vertical_mean"] = vertical;
   j["lateral_mean"] = 1.5;
-  j["stable_samples"] = 3;
+  j["stable_samples"] = 4;
   j["particles"] = 9000;
   j["bonds_broken"] = 42;
   j["dt"] = 1e-4;
@@ -44,7 +46,7 @@ void fake_pass(const fs::path& dir, double draft, double sd, double vertical, co
   std::ofstream(dir / "summary.json") << j.dump(2);
   std::ofstream csv(dir / "force.csv");
   csv << "time_s,travel_m,Fx_N,Fy_N,Fz_N,Mx_Nm,My_Nm,Mz_Nm\n";
-  for (int k = 0; k < 3; ++k) csv << 0.1 * k << ',' << 0.2 * k << ',' << -draft << ",0," << vertical << ",0,0,0\n";
+  for (int k = 0; k < 4; ++k) csv << 0.1 * k << ',' << 0.2 * k << ',' << -(draft + (k % 2 ? -sd : sd)) << ",0," << vertical << ",0,0,0\n";
 }
 
 }  // namespace
@@ -78,9 +80,34 @@ void collect_fake_study(const fs::path& root, const std::string& study, double c
   run_collect(root, file);
 }
 
+// The sd of force.csv's drafts (-Fx), population form as the pass takes it.
+double signal_sd_of(const fs::path& csv) {
+  std::istringstream in(slurp(csv));
+  std::string line;
+  std::getline(in, line);
+  double sum = 0, sum2 = 0;
+  int n = 0;
+  while (std::getline(in, line)) {
+    const std::size_t a = line.find(','), b = line.find(',', a + 1);
+    const double d = -std::stod(line.substr(b + 1));
+    sum += d;
+    sum2 += d * d;
+    ++n;
+  }
+  const double mean = sum / n;
+  return std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+}
+
 TEST(StudyJson, HoldsTheTablesThatReportMdPrints) {
   const fs::path root = fs::temp_directory_path() / "soilbin_study_json";
   collect_fake_study(root, "paper/study-kn.toml");
+  // What the tables must hold comes from the inputs: the study file's measured drafts, and the
+  // made-up passes' drafts and signal sd (80 N, which their force.csv rows also give).
+  const soilbin::Study study = soilbin::load_study(std::string(SOILBIN_SCENES) + "/paper/study-kn.toml");
+  std::map<std::string, double> measured_in_file;
+  for (const soilbin::StudyPoint& p : study.points) measured_in_file[p.name] = p.measured;
+  ASSERT_EQ(measured_in_file.size(), 4u);
+  EXPECT_EQ(study.measured, 2021.0);
   const double* kn = kKn;
   const double* cal = kCal;
   const auto& drafts = kDrafts;
@@ -88,7 +115,7 @@ TEST(StudyJson, HoldsTheTablesThatReportMdPrints) {
   const std::string md = slurp(root / "report.md");
   ASSERT_EQ(j["table3"]["rows"].size(), 5u);
   EXPECT_EQ(j["table3"]["chosen"], 1.1e4);
-  EXPECT_EQ(j["table3"]["measured_N"], 2021.0);
+  EXPECT_EQ(j["table3"]["measured_N"], study.measured);
   for (int k = 0; k < 5; ++k) {
     const auto& row = j["table3"]["rows"][k];
     EXPECT_EQ(row["value"], kn[k]);
@@ -98,9 +125,13 @@ TEST(StudyJson, HoldsTheTablesThatReportMdPrints) {
   ASSERT_EQ(j["table4"].size(), 4u);
   for (const auto& row : j["table4"]) {
     const std::string point = row["point"];
-    const double draft = row["draft_N"], measured = row["measured_N"], re = row["relative_error"];
+    const double draft = row["draft_N"], re = row["relative_error"];
+    const double measured = measured_in_file.at(point);
+    EXPECT_EQ(row["measured_N"], measured);
     EXPECT_EQ(draft, drafts.at(point));
-    EXPECT_NEAR(re, std::abs(draft - measured) / measured, 1e-12);
+    EXPECT_NEAR(re, std::abs(drafts.at(point) - measured) / measured, 1e-12);
+    EXPECT_NEAR(signal_sd_of(root / "points" / point / "force.csv"), 80.0, 1e-9) << "the made-up pass";
+    EXPECT_EQ(row["signal_sd_N"], 80.0);
     EXPECT_EQ(row["n_seeds"], 1);
     EXPECT_TRUE(row["draft_se_N"].is_null()) << "one seed: no standard error";
     // report.md's Table 4 row: | point | draft | se | seeds | measured | RE (%) | paper | paper RE | signal sd |
@@ -109,9 +140,59 @@ TEST(StudyJson, HoldsTheTablesThatReportMdPrints) {
     ASSERT_TRUE(std::regex_search(md, m, line)) << point << "\n" << md;
     EXPECT_EQ(std::stod(m[1]), std::round(draft));
     EXPECT_EQ(std::stod(m[2]), std::round(measured));
-    EXPECT_NEAR(std::stod(m[3]), 100 * re, 0.005 + 1e-9);
-    EXPECT_EQ(std::stod(m[4]), std::round(row["signal_sd_N"].get<double>()));
+    EXPECT_NEAR(std::stod(m[3]), 100 * std::abs(drafts.at(point) - measured) / measured, 0.005 + 1e-9);
+    EXPECT_EQ(std::stod(m[4]), 80.0);
   }
+}
+
+// A procedure check's full-scale column comes from the full-scale study.json it names, each draft
+// with its standard error; a missing file, or the key outside a procedure check, is refused.
+TEST(StudyJson, AProcedureCheckShowsTheFullScaleStudyItNames) {
+  const fs::path root = fs::temp_directory_path() / "soilbin_study_json_quick";
+  collect_fake_study(root, "quick/study.toml");
+  const nlohmann::json full = nlohmann::json::parse(slurp(std::string(SOILBIN_SOURCE_ROOT) + "/docs/fidelity/study-slip.json"));
+  const nlohmann::json j = nlohmann::json::parse(slurp(root / "study.json"));
+  const std::string md = slurp(root / "report.md");
+  ASSERT_EQ(j["table4"].size(), full["table4"].size());
+  for (std::size_t k = 0; k < j["table4"].size(); ++k) {
+    const nlohmann::json &row = j["table4"][k], &source = full["table4"][k];
+    ASSERT_EQ(row["point"], source["point"]);
+    EXPECT_EQ(row["full_scale_N"], source["draft_N"]);
+    EXPECT_EQ(row["full_scale_se_N"], source["draft_se_N"]);
+    EXPECT_EQ(row["full_scale_seeds"], source["n_seeds"]);
+    EXPECT_TRUE(row["relative_error"].is_null()) << "a procedure check is not scored";
+    char cell[96];
+    std::snprintf(cell, sizeof cell, "| %.0f +- %.0f (%d seeds) |", source["draft_N"].get<double>(),
+                  source["draft_se_N"].get<double>(), source["n_seeds"].get<int>());
+    EXPECT_NE(md.find(cell), std::string::npos) << cell << "\n" << md;
+  }
+  EXPECT_EQ(j["table3"]["full_scale"]["chosen"], full["table3"]["chosen"]);
+  EXPECT_EQ(j["table3"]["full_scale"]["draft_N"], full["table3"]["at_chosen"]["draft_N"]);
+  // No number of the old protocol's column (Kn 1e4, 2026-12-16) is left in the table.
+  EXPECT_EQ(md.find("| 2174 |"), std::string::npos);
+  EXPECT_EQ(md.find("| 3155 |"), std::string::npos);
+
+  const fs::path bad = fs::temp_directory_path() / "soilbin_study_json_bad";
+  fs::remove_all(bad);
+  fs::create_directories(bad);
+  std::string study = slurp(std::string(SOILBIN_SCENES) + "/quick/study.toml");
+  const std::string key = "full_scale_study = \"../../docs/fidelity/study-slip.json\"";
+  ASSERT_NE(study.find(key), std::string::npos);
+  for (const char* scene : {"calibration.toml", "T1.toml", "T2.toml", "T3.toml", "T4.toml", "bed.toml"})
+    fs::copy_file(std::string(SOILBIN_SCENES) + "/quick/" + scene, bad / scene);
+  std::ofstream(bad / "missing.toml") << study;  // (relative to this folder: no such file)
+  EXPECT_THROW(soilbin::load_study((bad / "missing.toml").string()), soilbin::SceneError);
+  try {
+    soilbin::load_study((bad / "missing.toml").string());
+  } catch (const soilbin::SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("full_scale_study: cannot open"), std::string::npos) << e.what();
+  }
+  std::string scored = study;
+  scored.replace(scored.find("procedure_check = true"), 22, "procedure_check = false");
+  scored.replace(scored.find(key), key.size(), "full_scale_study = \"" + std::string(SOILBIN_SOURCE_ROOT) + "/docs/fidelity/study-slip.json\"");
+  std::ofstream(bad / "scored.toml") << scored;
+  EXPECT_THROW(soilbin::load_study((bad / "scored.toml").string()), soilbin::SceneError);
+  fs::remove_all(bad);
 }
 
 // A sweep whose drafts all lie on one side of the measurement: the choice is its nearest end,
@@ -146,8 +227,12 @@ TEST(StudyJson, AProcedureCheckIsNotScoredAgainstFullScaleMeasurements) {
     EXPECT_TRUE(row["relative_error"].is_null());
     EXPECT_FALSE(row["full_scale_N"].is_null());
   }
-  // The full-scale T1 stands beside the scaled one: | T1 | 4000 | 80 | 3155 | 4474 | 4332 |
-  EXPECT_NE(md.find("| T1 | 4000 | 80 | 3155 | 4474 | 4332 |"), std::string::npos) << md;
+  // The full-scale T1 (from the study.json the check names) stands beside the scaled one.
+  const nlohmann::json full = nlohmann::json::parse(slurp(std::string(SOILBIN_SOURCE_ROOT) + "/docs/fidelity/study-slip.json"));
+  char line[128];
+  std::snprintf(line, sizeof line, "| T1 | 4000 | 80 | %.0f +- %.0f (3 seeds) | 4474 | 4332 |",
+                full["table4"][0]["draft_N"].get<double>(), full["table4"][0]["draft_se_N"].get<double>());
+  EXPECT_NE(md.find(line), std::string::npos) << line << "\n" << md;
   EXPECT_EQ(j["table3"]["chosen"], 1.1e4);
 }
 

@@ -183,7 +183,11 @@ TEST(VtkXml, VtksOwnReaderLoadsTheSeries) {
   for (const char* candidate : {"/usr/bin/python3", "python3"})
     if (python.empty() && std::system((std::string(candidate) + " -c 'import vtk' > /dev/null 2>&1").c_str()) == 0)
       python = candidate;
-  if (python.empty()) GTEST_SKIP() << "python3-vtk9 is not installed (apt-get install python3-vtk9)";
+  if (python.empty()) {
+    // (.ci/run installs it and sets SOILBIN_REQUIRE_PEERS: there a missing reader is a failure)
+    if (std::getenv("SOILBIN_REQUIRE_PEERS")) FAIL() << "python3-vtk9 is not installed, and SOILBIN_REQUIRE_PEERS is set";
+    GTEST_SKIP() << "python3-vtk9 is not installed (apt-get install python3-vtk9)";
+  }
   const fs::path dir = fs::temp_directory_path() / "soilbin_vtk_series";
   fs::remove_all(dir);
   fs::create_directories(dir);
