@@ -30,6 +30,7 @@ struct ToolSpec {
   double lateral = 0.0;         // y of the tool frame's origin
   double start_gap = 0.05;      // m between the tool's front and the bed (x = 0) at t = 0
   double kn = 1e9, ks = 1e9, friction = 0.5;
+  double rolling_friction = 0.0;  // mu_r of a particle against the tool ([contact] rolling)
   SubsoilerParams shape;        // [tool.shape]: Table 1 symbols and the assumptions
   int line = 0;                 // where the table starts, for messages
 };

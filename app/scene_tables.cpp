@@ -27,6 +27,9 @@ void read_bin(Table& top, Scene& s) {
   s.bed.bin.wall_material.kn = walls.number("kn", s.bed.bin.wall_material.kn, 1e-6, kBig, {"N/m", "the walls' own normal stiffness, in series with the particle's"});
   s.bed.bin.wall_material.ks = walls.number("ks", s.bed.bin.wall_material.ks, 0.0, kBig, {"N/m", "the walls' own shear stiffness"});
   s.bed.bin.wall_material.friction = walls.number("friction", s.bed.bin.wall_material.friction, 0.0, 10.0, {"", "wall friction (**assumption**: the paper gives none)"});
+  // (absent: the particles' own, resolved once [particles] is read)
+  s.bed.bin.wall_material.rolling_friction = walls.number("rolling_friction", std::nan(""), 0.0, 10.0,
+      {"", "rolling friction mu_r of a particle against the walls ([contact] rolling)", "the particles'"});
   walls.finish();
   bin.finish();
 }
@@ -89,10 +92,26 @@ void read_particles(Table& top, Scene& s, const std::string& path) {
   s.bed.material.kn = particles.number("kn", s.bed.material.kn, 1e-6, kBig, {"N/m", "per-particle normal stiffness (contacts: the two in series)"});
   s.bed.material.ks = particles.number("ks", s.bed.material.kn, 0.0, kBig, {"N/m", "per-particle shear stiffness", "kn"});
   s.bed.material.friction = particles.number("friction", s.bed.material.friction, 0.0, 10.0, {"", "Coulomb friction between particles"});
+  s.model.rolling.particles = particles.number("rolling_friction", s.model.rolling.particles, 0.0, 10.0,
+      {"", "rolling friction mu_r between particles: the rolling torque's limit is mu_r R* kn overlap ([contact] rolling)"});
   particles.finish();
   if (s.bed.diameter >= std::min({s.bed.bin.length, s.bed.bin.width, s.bed.height}))
     particles.fail_at("diameter", "particle diameter does not fit in the bin",
                       "smaller than the bin's length, width and the bed height", path);
+}
+
+// [contact]: the contact law's further models, each off by default (docs/physics.md).
+void read_contact(Table& top, Scene& s) {
+  Table contact = top.table("contact");
+  const std::string rolling = contact.text("rolling", "none",
+      {"", "rolling resistance: none, or cdt (a constant directional torque mu_r R* kn overlap against the relative rolling: "
+           "EDEM's rolling friction, LIGGGHTS' rolling_friction cdt); mu_r is [particles], [bin.walls] and [tool] rolling_friction"},
+      "none, cdt");
+  if (rolling != "none" && rolling != "cdt")
+    Table::fail(*contact.raw("rolling"), "key 'contact.rolling' = \"" + rolling + "\" is not a rolling resistance model",
+                "\"none\" or \"cdt\"");
+  s.model.rolling.model = rolling == "cdt" ? RollingModel::cdt : RollingModel::none;
+  contact.finish();
 }
 
 // [bond]: the parallel bonds.
@@ -187,6 +206,8 @@ void read_tool(Table& top, Scene& s, const std::string& path) {
     t.kn = tool.number("kn", t.kn, 1e-6, kBig, {"N/m", "the tool's own normal stiffness (steel)"});
     t.ks = tool.number("ks", t.kn, 0.0, kBig, {"N/m", "the tool's own shear stiffness", "kn"});
     t.friction = tool.number("friction", t.friction, 0.0, 10.0, {"", "soil-tool friction (**assumption**: not given by the paper)"});
+    t.rolling_friction = tool.number("rolling_friction", s.model.rolling.particles, 0.0, 10.0,
+        {"", "rolling friction mu_r of a particle against the tool ([contact] rolling)", "the particles'"});
     Table shape = tool.table("shape");
     SubsoilerParams& p = t.shape;
     auto length = [&](const char* key, double& v, const char* meaning) { v = shape.number(key, v, 1e-4, 10.0, {"m", meaning}); };
@@ -337,6 +358,7 @@ Scene scene_from(const toml::value& root, const std::string& path, Schema* schem
   read_bin(top, s);
   read_bed(top, s, path);
   read_particles(top, s, path);
+  read_contact(top, s);
   read_bond(top, s);
   read_damping(top, s);
   read_solver(top, s);
@@ -345,6 +367,7 @@ Scene scene_from(const toml::value& root, const std::string& path, Schema* schem
   read_run(top, s, path);
   read_figures(top, s);
   top.finish();
+  if (std::isnan(s.bed.bin.wall_material.rolling_friction)) s.bed.bin.wall_material.rolling_friction = s.model.rolling.particles;
   s.model.walls = bin_walls(s.bed.bin);
   return s;
 }

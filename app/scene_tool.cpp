@@ -49,6 +49,7 @@ PreparedTool prepare_tool(const Scene& scene) {
   t.model.kn = spec.kn;
   t.model.ks = spec.ks;
   t.model.friction = spec.friction;
+  t.model.rolling_friction = spec.rolling_friction;
   return t;
 }
 

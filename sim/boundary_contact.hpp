@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include "sim/contact_model.hpp"
+#include "sim/pair_law.hpp"
 #include "sim/model.hpp"
 #include "sim/particles.hpp"
 #include "sim/springs.hpp"
@@ -18,6 +19,16 @@ inline LinearContact boundary_contact(const Damping& damping, const Particles& p
       in_series(p.kn[k], kn), in_series(p.ks[k], ks), std::min(p.friction[k], mu), p.inv_mass[k],
       shear_dashpot_inverse_mass(damping.shear_mass_with_rotation, p.inv_mass[k], r * r * p.inv_inertia[k]),
       damping.viscous, damping.shear_dashpot_while_sliding);
+}
+
+// The rolling torque on particle k, of spin w, against a boundary that does not turn (a wall, a
+// translating tool): mu_r r kn overlap against w, its twist about n removed (sim/pair_law.inc,
+// rolling_torque; n from the particle to the boundary). Zero where the model is off.
+inline Vec3 boundary_rolling_torque(const Model& model, double mu_r, double radius, const Vec3& w, const Vec3& n,
+                                    double normal_spring) {
+  if (!model.rolling.on()) return Vec3::Zero();
+  using namespace scalar_law;
+  return vec(rolling_torque(lanes(w), lanes(n), (mu_r * radius) * normal_spring));
 }
 
 }  // namespace soilbin

@@ -18,6 +18,18 @@ struct Material {
   double friction = 0.5;     // Coulomb coefficient; a contact uses the smaller of the pair
 };
 
+// Rolling resistance: a torque against the relative rolling of two touching bodies (docs/physics.md,
+// "Rolling resistance"). cdt: the constant directional torque (EDEM's standard rolling friction,
+// LIGGGHTS' `rolling_friction cdt`), mu_r R* kn overlap along the relative rolling velocity with
+// its twist about the normal taken out; R* = r_i r_j / (r_i + r_j), against a wall or tool r.
+enum class RollingModel { none, cdt };
+
+struct Rolling {
+  RollingModel model = RollingModel::none;
+  double particles = 0.0;  // mu_r between particles (walls and tools carry their own)
+  bool on() const { return model != RollingModel::none; }
+};
+
 struct Damping {
   double local = 0.7;        // non-viscous, per degree of freedom: Fd = -alpha |F| sign(v)
   double viscous = 0.5;      // critical damping ratio of the normal and shear dashpots
@@ -55,6 +67,7 @@ struct Wall {
   double kn = 1e9;            // N/m, the wall's own stiffness (in series with the particle's)
   double ks = 1e9;
   double friction = 0.5;
+  double rolling_friction = 0.0;  // mu_r of a particle against it (Model::rolling)
   bool enabled = true;
   double distance(const Vec3& x) const { return normal.dot(x) - offset; }
 };
@@ -62,6 +75,7 @@ struct Wall {
 struct Model {
   Vec3 gravity = Vec3(0.0, 0.0, -9.81);
   Damping damping;
+  Rolling rolling;
   BondParams bond;
   std::vector<Wall> walls;
   std::vector<ToolModel> tools;

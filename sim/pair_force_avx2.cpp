@@ -331,7 +331,8 @@ std::size_t pair_block(const PairKernel& c, const Block& k) {
   auto stored_bond = [&] { return load_bonds(*c.bonds, bond, bonded_bits); };
   const avx2_law::PairOutput<Lane4, Mask4> out = avx2_law::pair_law(
       body_a, body_b, delta, reach, dist2, touching, lane_mask(bonded_bits), bonded_bits != 0, contact, beam, shear, stored_bond,
-      [&](const Lanes3& shear_after, Lane4 normal_after) { store_history(c, k, shear_after, normal_after); }, Lane4(c.dt));
+      [&](const Lanes3& shear_after, Lane4 normal_after) { store_history(c, k, shear_after, normal_after); }, Lane4(c.dt),
+      c.rolling, Lane4(c.rolling_friction));
   store_results(c, k, touching_bits | bonded_bits, raw(out.force_on_i), raw(out.torque_on_i), raw(out.torque_on_j));
   if (c.dashpot) store_dashpots(c, k, touching, touching_bits | bonded_bits, out, contact.normal_damping);
   return bonded_bits ? store_bonds(*c.bonds, bond, bonded_bits, bits(out.bond_holds), out.bond) : 0;

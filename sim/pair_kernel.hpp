@@ -25,14 +25,16 @@ struct PairKernel {
   std::uint32_t classes;  // PairList::law_classes
   BondList* bonds;
   double dt;
+  bool rolling;            // Model::rolling on
+  double rolling_friction; // ... its mu_r between particles
   std::ptrdiff_t size;
 
   PairKernel(const Model& model, Data& d)
       : kin(d.kinematics.data()), i(d.pairs.i.data()), j(d.pairs.j.data()), bond(d.pairs.bond.data()),
         shear(d.pairs.shear.data()), normal_force(d.pairs.normal_force.data()), result(d.pairs.result.data()),
         dashpot(model.damping.dashpots_implicit() ? d.pairs.dashpot.data() : nullptr), law(d.pairs.law.data()),
-        classes(d.pairs.law_classes), bonds(&d.bonds), dt(model.dt),
-        size(static_cast<std::ptrdiff_t>(d.pairs.size())) {}
+        classes(d.pairs.law_classes), bonds(&d.bonds), dt(model.dt), rolling(model.rolling.on()),
+        rolling_friction(model.rolling.particles), size(static_cast<std::ptrdiff_t>(d.pairs.size())) {}
 
   // Pair k's entry in the law table, from its particles' classes.
   std::size_t law_index(std::uint32_t class_i, std::uint32_t class_j, std::ptrdiff_t k) const {
@@ -91,7 +93,7 @@ inline std::size_t pair_force(const PairKernel& c, std::ptrdiff_t k) {
         c.shear[k] = vec(shear);
         c.normal_force[k] = normal;
       },
-      c.dt);
+      c.dt, c.rolling, c.rolling_friction);
   PairResult& result = c.result[k];
   result.force_on_i = vec(out.force_on_i).cast<float>();
   result.torque_on_i = vec(out.torque_on_i).cast<float>();

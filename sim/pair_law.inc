@@ -157,6 +157,18 @@ template <class L>
   return broken;
 }
 
+// The constant directional rolling torque (LIGGGHTS' cdt, EDEM's rolling friction) on body i:
+// `limit` = mu_r R* kn overlap, against w_rel = w_i - w_j, the part of it about the normal n
+// (twist) removed after the scaling, as LIGGGHTS does. Zero where w_rel is zero.
+template <class L>
+[[gnu::always_inline]] inline V3<L> rolling_torque(const V3<L>& w_rel, const V3<L>& n, L limit) {
+  const L w2 = squared_norm(w_rel);
+  const auto turning = greater(w2, L(0.0));
+  const L w = select(turning, lane_sqrt(w2), L(1.0));
+  const V3<L> t = (limit / w) * w_rel;
+  return select(turning, (L(-1.0)) * (t - dot(t, n) * n), zero3<L>());
+}
+
 // Two particles' kinematics, as the pair law reads them.
 template <class L>
 struct Body {
@@ -190,7 +202,8 @@ template <class L>
 // shear spring stored last step; a function that gives the bond's stored load (called only
 // where a lane is bonded, after the contact), and one that takes the contact's history to
 // store (the shear spring and the normal spring, zero where not touching) as soon as it is
-// known: fewer values live at a time. The contact point, and a bond's centre, sit mid-way through the overlap (or, across a bond's
+// known: fewer values live at a time. With `rolling`, touching lanes also take the rolling
+// torque of coefficient `rolling_friction` (rolling_torque; R* from the two radii). The contact point, and a bond's centre, sit mid-way through the overlap (or, across a bond's
 // gap, mid-way through the gap).
 template <class L, class M, class StoredBond, class StoreHistory>
 [[gnu::always_inline]] inline PairOutput<L, M> pair_law(const Body<L>& a, const Body<L>& b, const V3<L>& delta,
@@ -198,7 +211,8 @@ template <class L, class M, class StoredBond, class StoreHistory>
                                                        const ContactConstants<L>& contact_constants,
                                                        const BeamConstants<L>& beam, const V3<L>& shear,
                                                        const StoredBond& stored_bond,
-                                                       const StoreHistory& store_history, L dt) {
+                                                       const StoreHistory& store_history, L dt, bool rolling = false,
+                                                       L rolling_friction = L(0.0)) {
   const L dist = lane_sqrt(dist2);
   const V3<L> n = (L(1.0) / dist) * delta;
   const L overlap = reach - dist;  // negative across a bond's gap
@@ -221,6 +235,13 @@ template <class L, class M, class StoredBond, class StoreHistory>
   out.force_on_i = f;
   out.torque_on_i = arm_i * n_cross_f + moment;
   out.torque_on_j = arm_j * n_cross_f - moment;
+  if (rolling) {  // (a branch of the one law: off, not one operation more)
+    const L r_star = a.radius * b.radius / (a.radius + b.radius);
+    const V3<L> roll = select(touching, rolling_torque(a.spin - b.spin, n, (rolling_friction * r_star) * contact.normal),
+                              zero3<L>());
+    out.torque_on_i = out.torque_on_i + roll;
+    out.torque_on_j = out.torque_on_j - roll;
+  }
   out.normal = n;
   out.arm_i = arm_i;
   out.arm_j = arm_j;

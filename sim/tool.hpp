@@ -28,6 +28,7 @@ struct ToolModel {
   Vec3 mount = Vec3::Zero();     // torque reference point, in the tool frame
   double kn = 1e9, ks = 1e9;     // the tool's own stiffness (steel), in series with the particle's
   double friction = 0.5;
+  double rolling_friction = 0.0;  // mu_r of a particle against it (Model::rolling)
   Vec3 origin_at(double time) const { return start + velocity * time; }
 };
 

@@ -43,6 +43,7 @@ add_executable(soilbin_tests
   test_cluster.cpp
   test_readme.cpp
   test_console.cpp
+  test_rolling.cpp
 )
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO_TESTS REQUIRED IMPORTED_TARGET cairo)

@@ -1,7 +1,7 @@
 // The virtual soil tests: the Mohr-Coulomb fit against a known line, the penetrometer's mesh,
 // the cone test (no force in air, resistance rising with depth) and the shear test
-// (a cohesionless bed's friction angle near its particles' friction, a bonded bed's cohesion
-// above the same bed's without bonds).
+// (a cohesionless bed's friction angle near its particles' friction and saturating below it
+// for rougher ones, a bonded bed's cohesion above the same bed's without bonds).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -26,11 +26,12 @@ namespace {
 int run(const std::string& args) { return soilbin::testing::run_soilbin(args); }
 using soilbin::testing::slurp;
 
-// A soil scene of the paper's particles (no tool), bonded or not.
-fs::path soil_scene(const fs::path& root, const std::string& name, bool bonds) {
+// A soil scene of the paper's particles (no tool), bonded or not, of particle friction `mu`.
+fs::path soil_scene(const fs::path& root, const std::string& name, bool bonds, double mu = 0.5) {
   fs::create_directories(root);
   const fs::path scene = root / (name + ".toml");
   std::ofstream(scene) << "[bed]\nporosity = 0.37\nbonds = " << (bonds ? "true" : "false") << "\n"
+                       << "[particles]\nfriction = " << mu << "\n"
                        << "[bed.making]\nsettle_ratio = 1e-3\n"
                        << "[cache]\ndir = \"" << (root / "cache").string() << "\"\n";
   return scene;
@@ -105,8 +106,8 @@ TEST(SoilTestRun, ConeFeelsNothingInAirAndMoreWithDepth) {
 TEST(SoilTestRun, ShearFrictionNearTheParticlesAndBondsGiveCohesion) {
   const fs::path root = fs::temp_directory_path() / "soilbin_soiltest_shear";
   fs::remove_all(root);
-  auto shear = [&](const std::string& name, bool bonds) {
-    const fs::path scene = soil_scene(root, name, bonds);
+  auto shear = [&](const std::string& name, bool bonds, double mu = 0.5) {
+    const fs::path scene = soil_scene(root, name, bonds, mu);
     const fs::path out = root / (name + "-shear");
     EXPECT_EQ(run("soiltest " + scene.string() + " --test shear --box 0.30 --stresses 5,20 --speed 0.05 --quiet --out " +
                   out.string()),
@@ -123,4 +124,14 @@ TEST(SoilTestRun, ShearFrictionNearTheParticlesAndBondsGiveCohesion) {
   EXPECT_GT(bonded["bonds"].get<double>(), 1000.0);
   EXPECT_GT(bonded["cohesion_kPa"].get<double>(), loose["cohesion_kPa"].get<double>() + 1.0)
       << "the bonds add cohesion";
+  // The known shape of a sphere packing's friction against its particles' (free rotation; e.g.
+  // Thornton 2000, Geotechnique 50(1), and docs/fidelity.md): above the particles' own angle at
+  // moderate friction, then saturating well below it. From mu = 0.5 (26.6 deg) to 1.0 (45 deg)
+  // the particles' angle rises 18.4 deg; the packing's rises, by less than 60 % of that, and
+  // stays 4 deg or more below 45 (measured 2026-12-22: 28.9 and 36.4 deg). A test reporting the
+  // particles' friction itself would fail both.
+  const double rough = shear("rough", false, 1.0)["friction_angle_deg"];
+  EXPECT_GT(rough, phi + 2.0) << "rougher particles, a stronger soil";
+  EXPECT_LT(rough - phi, 0.6 * (45.0 - std::atan(0.5) * 180.0 / kPi)) << "the packing's angle saturates";
+  EXPECT_LT(rough, 41.0) << "below the particles' own 45 deg";
 }
