@@ -16,7 +16,7 @@ namespace {
 // The blob: step, dt, next_vtk, snapshots_done; then the state check's record behind a tag
 // (a checkpoint of an earlier version has none: its pass resumes with the checks afresh);
 // then the force rows.
-constexpr char kChecksTag[8] = {'s', 't', 'a', 't', 'e', 'v', '1', '\0'};
+constexpr char kChecksTag[8] = {'s', 't', 'a', 't', 'e', 'v', '2', '\0'};
 
 std::string encode(const PassProgress& p) {
   std::string out(reinterpret_cast<const char*>(&p.step), sizeof p.step);
@@ -25,6 +25,7 @@ std::string encode(const PassProgress& p) {
   out.append(reinterpret_cast<const char*>(&p.snapshots_done), sizeof p.snapshots_done);
   out.append(kChecksTag, sizeof kChecksTag);
   out.append(reinterpret_cast<const char*>(&p.checks), sizeof p.checks);
+  out.append(reinterpret_cast<const char*>(&p.last_step), sizeof p.last_step);
   out.append(reinterpret_cast<const char*>(p.rows.data()), p.rows.size() * sizeof(ForceRow));
   return out;
 }
@@ -37,10 +38,11 @@ PassProgress decode(const std::string& blob, const std::string& path) {
   std::memcpy(&p.dt, blob.data() + sizeof p.step, sizeof p.dt);
   std::memcpy(&p.next_vtk, blob.data() + sizeof p.step + sizeof p.dt, sizeof p.next_vtk);
   std::memcpy(&p.snapshots_done, blob.data() + sizeof p.step + 2 * sizeof(double), sizeof p.snapshots_done);
-  const std::size_t with_checks = head + sizeof kChecksTag + sizeof p.checks;
+  const std::size_t with_checks = head + sizeof kChecksTag + sizeof p.checks + sizeof p.last_step;
   if (blob.size() >= with_checks && std::memcmp(blob.data() + head, kChecksTag, sizeof kChecksTag) == 0 &&
       (blob.size() - with_checks) % sizeof(ForceRow) == 0) {
     std::memcpy(static_cast<void*>(&p.checks), blob.data() + head + sizeof kChecksTag, sizeof p.checks);
+    std::memcpy(&p.last_step, blob.data() + head + sizeof kChecksTag + sizeof p.checks, sizeof p.last_step);
     p.has_checks = true;
     head = with_checks;
   }

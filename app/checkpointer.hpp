@@ -29,6 +29,7 @@ struct PassProgress {
   double dt = 0.0, next_vtk = 0.0, snapshots_done = 0.0;
   RunStateRecord checks;       // what the state check had found
   bool has_checks = false;     // false from a checkpoint written before they were kept
+  std::uint64_t last_step = 0; // the run's last step as it then stood (0: not kept)
   std::vector<ForceRow> rows;
 };
 

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 
 #include "app/bed_cache.hpp"
 #include "app/pass_summary.hpp"
@@ -62,8 +63,11 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, Fold
   Checkpointer checkpointer(scene, out);
   PassStart start = start_pass(scene, model, checkpointer, resume, quiet);
   Data& d = start.bed.data;
-  const auto total_steps =
-      static_cast<std::uint64_t>(std::ceil((scene.run.end_at - tool.model.start.x()) / scene.tool.speed / model.dt));
+  // (a resumed run takes its last step from the checkpoint: a lowered step moved it)
+  const std::uint64_t total_steps =
+      start.progress.last_step > 0
+          ? start.progress.last_step
+          : static_cast<std::uint64_t>(std::ceil((scene.run.end_at - tool.model.start.x()) / scene.tool.speed / model.dt));
 
   // The observers, each told where a resumed pass had got to.
   RunStateCheck check(scene);
@@ -73,13 +77,25 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, Fold
   SnapshotWriter snapshots(scene, tool, d, start.bonds_at_start, out,
                            static_cast<std::size_t>(start.progress.snapshots_done));
   VtkFrames frames(scene, tool, d, start.bonds_at_start, out, start.progress.next_vtk, resume);
+  std::function<std::uint64_t()> run_last_step = [&] { return total_steps; };
   checkpointer.save_with(d, [&](std::uint64_t s) {
-    return PassProgress{s, model.dt, frames.next_tip(), static_cast<double>(snapshots.done()), check.record(), true, forces.rows()};
+    return PassProgress{s, model.dt, frames.next_tip(), static_cast<double>(snapshots.done()), check.record(), true,
+                        run_last_step(), forces.rows()};
   });
 
   // Within a step the events come in this order, so a checkpoint holds the step's row and
   // outputs: an output that fails is written again by the resumed run, to the same bytes.
   RunDriver run(model, d, check, start.progress.step, total_steps);
+  run_last_step = [&] { return run.last_step(); };
+  // The margin's watch (RunStateCheck): the step lowered as it asks, first of a step's events,
+  // and the run's end moved so that the tool still reaches [run] end_at.
+  run.every_steps(check.limit_every(), [&](const RunMoment& m) {
+    if (!(check.wanted_step() > 0.0 && check.wanted_step() < model.dt)) return;
+    const double before = model.dt;
+    model.dt = check.wanted_step();
+    check.step_lowered(before, m.step);
+    run.set_last_step(m.step + static_cast<std::uint64_t>(std::ceil((scene.run.end_at - m.tip) / scene.tool.speed / model.dt)));
+  });
   run.every_steps_and_last(static_cast<std::uint64_t>(scene.run.record_every),
                            [&](const RunMoment& m) { forces.record(m); });
   run.at_travel([&] { return snapshots.next_tip(); }, [&](const RunMoment& m) { snapshots.on_travel(m); });
@@ -106,9 +122,9 @@ PassResult run_pass(const Scene& scene, const std::string& out, bool quiet, Fold
   PassResult result;
   try {
     result = finish_pass(scene, out, d, forces.rows(),
-                         {model.dt, total_steps, start.bed.cached, stage_times, run.seconds_in_events(), &check, started});
+                         {model.dt, run.last_step(), start.bed.cached, stage_times, run.seconds_in_events(), &check, started});
   } catch (const std::exception& e) {
-    throw checkpointer.stopped_by(e, total_steps, total_steps, true);
+    throw checkpointer.stopped_by(e, run.last_step(), run.last_step(), true);
   }
   checkpointer.remove();
   return result;

@@ -167,7 +167,11 @@ void note_process(SummaryNotes& n, const PassTally& tally) {
                       {"limit_checks", c->limit_checks()},
                       {"lowest_stability_limit_s", c->lowest_limit()},
                       {"lowest_limit_at_step", c->lowest_limit_at_step()},
-                      {"dt_above_limit", c->step_above_limit()}};
+                      {"dt_above_limit", c->step_above_limit()},
+                      {"dt_margin", c->margin()},
+                      {"dt_at_start_s", c->dt_at_start()},
+                      {"dt_lowered", c->lowered()},
+                      {"dt_lowered_at_step", c->lowered_at_step()}};
 }
 
 }  // namespace

@@ -63,6 +63,21 @@ bool measured_in_range(const std::vector<CalibrationRow>& cal, double measured) 
   return below && above;
 }
 
+nlohmann::ordered_json or_null(bool has, double v) { return has ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); }
+
+// A procedure check's full-scale numbers (Study::full_scale_study) in its study.json.
+void add_full_scale(nlohmann::ordered_json& row, const StudyPoint& p) {
+  row["full_scale_N"] = or_null(p.full_scale > 0, p.full_scale);
+  row["full_scale_se_N"] = or_null(p.full_scale_seeds > 1, p.full_scale_se);
+  row["full_scale_seeds"] = or_null(p.full_scale_seeds > 0, static_cast<double>(p.full_scale_seeds));
+}
+
+nlohmann::ordered_json full_scale_calibration_json(const Study& s) {
+  const FullScaleCalibration& c = s.full_scale_calibration;
+  return {{"study", s.full_scale_source}, {"parameter", c.parameter}, {"chosen", c.chosen},
+          {"draft_N", c.draft}, {"draft_se_N", or_null(c.seeds > 1, c.se)}, {"n_seeds", c.seeds}};
+}
+
 // Tables 3 and 4 as numbers, for programs: what report.md prints, unrounded. Each draft is the
 // mean over the study's seeds, with its seed-to-seed standard error (null for one seed).
 nlohmann::ordered_json study_json(const Study& s, const std::vector<CalibrationRow>& cal, double chosen,
@@ -77,7 +92,6 @@ nlohmann::ordered_json study_json(const Study& s, const std::vector<CalibrationR
   j["seeds"] = s.seeds;
   j["procedure_check"] = s.procedure_check;
   if (s.procedure_check) j["full_scale_source"] = s.full_scale_source;
-  auto or_null = [](bool has, double v) { return has ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr); };
   auto replicates = [&](nlohmann::ordered_json& row, const ReplicatedPass& r) {
     row["draft_N"] = r.draft.mean;
     row["signal_sd_N"] = r.passes.empty() ? 0.0 : r.passes[0].draft_std;
@@ -117,11 +131,7 @@ nlohmann::ordered_json study_json(const Study& s, const std::vector<CalibrationR
   replicates(at, at_chosen);
   at["relative_error"] = or_null(!s.procedure_check, relative_error(at_chosen.draft.mean, s.measured));
   t3["at_chosen"] = at;
-  if (!s.full_scale_study.empty()) {
-    const FullScaleCalibration& c = s.full_scale_calibration;
-    t3["full_scale"] = {{"study", s.full_scale_source}, {"parameter", c.parameter}, {"chosen", c.chosen},
-                        {"draft_N", c.draft}, {"draft_se_N", or_null(c.seeds > 1, c.se)}, {"n_seeds", c.seeds}};
-  }
+  if (!s.full_scale_study.empty()) t3["full_scale"] = full_scale_calibration_json(s);
   j["table3"] = t3;
   nlohmann::ordered_json t4 = nlohmann::ordered_json::array();
   for (std::size_t k = 0; k < s.points.size() && k < points.size(); ++k) {
@@ -133,11 +143,7 @@ nlohmann::ordered_json study_json(const Study& s, const std::vector<CalibrationR
     replicates(row, r);
     row["measured_N"] = p.measured;
     row["relative_error"] = or_null(!s.procedure_check, relative_error(r.draft.mean, p.measured));
-    if (s.procedure_check) {
-      row["full_scale_N"] = or_null(p.full_scale > 0, p.full_scale);
-      row["full_scale_se_N"] = or_null(p.full_scale_seeds > 1, p.full_scale_se);
-      row["full_scale_seeds"] = or_null(p.full_scale_seeds > 0, static_cast<double>(p.full_scale_seeds));
-    }
+    if (s.procedure_check) add_full_scale(row, p);
     row["paper_N"] = p.paper > 0 ? nlohmann::ordered_json(p.paper) : nlohmann::ordered_json(nullptr);
     row["paper_relative_error"] =
         p.paper > 0 ? nlohmann::ordered_json(relative_error(p.paper, p.measured)) : nlohmann::ordered_json(nullptr);

@@ -44,6 +44,9 @@ class RunDriver {
   void when_an_event_fails(std::function<void(const RunMoment&, const std::exception&)> handler);
 
   void go(StageTimes* times);
+  // The run's last step, which a lowered time step moves on (set from an event's handler).
+  std::uint64_t last_step() const { return last_; }
+  void set_last_step(std::uint64_t last) { last_ = last; }
   double seconds_in_events() const { return event_seconds_; }
 
  private:

@@ -49,7 +49,9 @@ void RunStateCheck::at_step(const Model& model, const Data& data, std::uint64_t 
   at_step(data, step);
   if (limit_every_ == 0 || step % limit_every_ != 0) return;
   ++limit_checks_;
+  if (limit_checks_ == 1) dt_at_start_ = model.dt;
   const double limit = time_step_limits_now(model, data).stable;
+  wanted_dt_ = margin_ > 0.0 && model.dt > margin_ * limit ? margin_ * limit : 0.0;
   if (limit_checks_ == 1 || limit < lowest_limit_) {
     lowest_limit_ = limit;
     lowest_limit_step_ = step;
@@ -63,8 +65,19 @@ void RunStateCheck::at_step(const Model& model, const Data& data, std::uint64_t 
   }
 }
 
+void RunStateCheck::step_lowered(double dt_before, std::uint64_t step) {
+  if (lowered_ == 0)
+    std::cerr << "soilbin: step " << step << ": the pass's step is lowered from " << dt_before << " s to " << wanted_dt_
+              << " s, " << margin_ << " of the bed's stability limit as it stands now ([run] dt_margin; the tool has "
+                 "pressed contacts together); state_checks in summary.json count the lowerings\n";
+  ++lowered_;
+  lowered_at_step_ = step;
+  wanted_dt_ = 0.0;
+}
+
 RunStateRecord RunStateCheck::record() const {
-  return {checks_, last_sound_, fastest_step_, limit_checks_, lowest_limit_step_, fastest_, lowest_limit_, above_ ? 1u : 0u};
+  return {checks_,  last_sound_, fastest_step_, limit_checks_, lowest_limit_step_, fastest_,  lowest_limit_,
+          above_ ? 1u : 0u, lowered_, lowered_at_step_, dt_at_start_, wanted_dt_};
 }
 
 void RunStateCheck::restore(const RunStateRecord& r) {
@@ -76,6 +89,10 @@ void RunStateCheck::restore(const RunStateRecord& r) {
   fastest_ = r.fastest;
   lowest_limit_ = r.lowest_limit;
   above_ = r.above != 0;
+  lowered_ = r.lowered;
+  lowered_at_step_ = r.lowered_at_step;
+  dt_at_start_ = r.dt_at_start;
+  wanted_dt_ = r.wanted_dt;
 }
 
 }  // namespace soilbin

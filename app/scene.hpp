@@ -46,6 +46,7 @@ struct RunSpec {
   double checkpoint_minutes = 10.0;  // wall-clock minutes between checkpoints (0: none)
   int checkpoint_every = 0;          // also every this many steps (0: none)
   double dt_factor = 0.0;            // the pass's time-step factor (0: [solver] dt_factor)
+  double dt_margin = 1.0;            // the step is kept at most this share of the bed's live stability limit (0: only watched)
 };
 
 // The [figures] table: snapshots of the pass and the images drawn of them.

@@ -270,6 +270,9 @@ void read_run(Table& top, Scene& s, const std::string& path) {
   }
   s.run.checkpoint_minutes = run.number("checkpoint_minutes", s.run.checkpoint_minutes, 0.0, 1e6, {"min", "wall-clock minutes between checkpoints of a pass (0: none)"});
   s.run.checkpoint_every = static_cast<int>(run.integer("checkpoint_every", s.run.checkpoint_every, 0, 1000000000, {"", "also a checkpoint every this many steps (0: none)"}));
+  s.run.dt_margin = run.number("dt_margin", s.run.dt_margin, 0.0, 1.0,
+      {"", "every 1000 steps the stability limit is taken on the bed as it stands; a step above this share of it is lowered "
+           "to it for the rest of the pass (0: watched only, a warning)"});
   s.run.dt_factor = run.number("dt_factor", s.bed.dt_factor, 1e-4, 1.0,
       {"", "the pass's time step as a fraction of the stability estimate (the bed settles with [solver] dt_factor; [solver] dt overrides both)",
        "[solver] dt_factor"});

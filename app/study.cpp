@@ -436,11 +436,10 @@ int run_study_command(const StudyOptions& o) {
     const StudyPoint& p = s.points[k];
     const Replicates& d = points[k].draft;
     std::string spread = d.n > 1 ? " (se " + fmt("%.0f", d.se) + " N over " + std::to_string(d.n) + " seeds)" : "";
+    const std::string full_se = p.full_scale_seeds > 1 ? " (se " + fmt("%.0f", p.full_scale_se) + " N)" : "";
     // A procedure check is not scored against the full-scale measurements (its report says why).
     std::string against = s.procedure_check
-                              ? (p.full_scale > 0 ? "; soilbin at full scale " + fmt("%.0f", p.full_scale) + " N" +
-                                                         (p.full_scale_seeds > 1 ? " (se " + fmt("%.0f", p.full_scale_se) + " N)" : "")
-                                                   : "")
+                              ? (p.full_scale > 0 ? "; soilbin at full scale " + fmt("%.0f", p.full_scale) + " N" + full_se : "")
                               : ", measured " + fmt("%.0f", p.measured) + " N, RE " +
                                     fmt("%.2f", 100 * relative_error(d.mean, p.measured)) + " %";
     std::printf("  %-4s draft %7.0f N%s%s\n", p.name.c_str(), d.mean, spread.c_str(), against.c_str());

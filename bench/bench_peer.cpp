@@ -94,7 +94,10 @@ void write_liggghts(const Start& s, const fs::path& dir) {
     std::snprintf(t, sizeof t, "%.9g %.9g %.9g %.9g", a, b, b, b);  // types: 1 soil, 2 walls and tool
     return std::string(t);
   };
-  const std::string wall = "wall/gran model hooke/stiffness tangential history primitive type 2";
+  // Rolling resistance as LIGGGHTS names it (its cdt is the model ours follows, docs/physics.md):
+  // one coefficient between spheres, the tool's against the walls and the tool (type 2).
+  const std::string rolling = s.model.rolling.on() ? " rolling_friction cdt" : "";
+  const std::string wall = "wall/gran model hooke/stiffness tangential history" + rolling + " primitive type 2";
   std::ofstream in(dir / "in.peer");
   in << "# The soilbin peer scene for LIGGGHTS (written by bench_peer export).\n"
      << "atom_style granular\natom_modify map array\nboundary f f f\nnewton off\ncommunicate single vel yes\n"
@@ -105,7 +108,10 @@ void write_liggghts(const Start& s, const fs::path& dir) {
      << "fix m3 all property/global gamman peratomtypepair 2 " << pair(gn_pp, gn_pw) << "\n"
      << "fix m4 all property/global gammat peratomtypepair 2 " << pair(gt_pp, gt_pw) << "\n"
      << "fix m5 all property/global coefficientFriction peratomtypepair 2 " << pair(mu, s.scene.tool.friction) << "\n"
-     << "pair_style gran model hooke/stiffness tangential history\npair_coeff * *\n"
+     << (s.model.rolling.on() ? "fix m6 all property/global coefficientRollingFriction peratomtypepair 2 " +
+                                    pair(s.model.rolling.particles, s.tool.model.rolling_friction) + "\n"
+                              : std::string())
+     << "pair_style gran model hooke/stiffness tangential history" << rolling << "\npair_coeff * *\n"
      << "timestep " << s.model.dt << "\n"
      << "fix gravity all gravity 9.81 vector 0.0 0.0 -1.0\n"
      << "fix floor all " << wall << " zplane 0.0\n"
@@ -115,7 +121,7 @@ void write_liggghts(const Start& s, const fs::path& dir) {
      << "fix right all " << wall << " yplane " << 0.5 * W << "\n"
      // Our tools have long thin triangles (swept shank, slivers of the union): accepted as they are.
      << "fix tool all mesh/surface/stress file tool.stl type 2 curvature_tolerant yes\n"
-     << "fix toolwall all wall/gran model hooke/stiffness tangential history mesh n_meshes 1 meshes tool\n"
+     << "fix toolwall all wall/gran model hooke/stiffness tangential history" << rolling << " mesh n_meshes 1 meshes tool\n"
      << "fix movetool all move/mesh mesh tool linear " << s.scene.tool.speed << " 0.0 0.0\n"
      << "fix integrate all nve/sphere\n"
      << "thermo_style custom step atoms f_tool[1] f_tool[2] f_tool[3]\nthermo 10\nthermo_modify lost ignore norm no\n"
@@ -130,6 +136,8 @@ void write_liggghts(const Start& s, const fs::path& dir) {
   j["gamman_pair"] = gn_pp;
   j["gammat_pair"] = gt_pp;
   j["friction"] = mu;
+  j["rolling"] = s.model.rolling.on() ? "cdt" : "none";
+  j["rolling_friction"] = s.model.rolling.particles;
   j["local_damping"] = s.model.damping.local;
   j["bonds"] = s.data.bonds.size();
   j["tool_triangles"] = placed.faces.size();

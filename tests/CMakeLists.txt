@@ -44,6 +44,7 @@ add_executable(soilbin_tests
   test_readme.cpp
   test_console.cpp
   test_rolling.cpp
+  test_dt_margin.cpp
 )
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO_TESTS REQUIRED IMPORTED_TARGET cairo)
