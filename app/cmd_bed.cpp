@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 
 int run_bed_command(const BedOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  Scene scene = load_scene(o.scene);
+  Scene scene = load_scene(o.scene, overlay_from_settings(o.settings), "--set");
   const int threads = o.threads > 0 ? o.threads : scene.threads;
   if (threads > 0) omp_set_num_threads(threads);
 

@@ -16,6 +16,7 @@ struct BedOptions {
   bool dry_run = false;  // print what it would need (particles, memory, disk, time) and stop
   std::string export_file;  // write the settled bed here (app/bed_export.hpp)
   std::string format;       // its format: "csv", "liggghts", or empty (from the extension)
+  std::vector<std::string> settings;  // --set KEY=VALUE
 };
 
 int run_bed_command(const BedOptions& options);

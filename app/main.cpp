@@ -34,6 +34,7 @@ CLI::App* add_bed_command(CLI::App& app, soilbin::BedOptions& bed) {
   bed_cmd->add_flag("--json", bed.json, "print the summary as JSON on stdout");
   bed_cmd->add_flag("--rebuild", bed.rebuild, "build the bed even if a cached one exists");
   bed_cmd->add_flag("--quiet", bed.quiet, "no progress output");
+  bed_cmd->add_option("--set", bed.settings, "KEY=VALUE: set a scene key for this bed (repeatable), e.g. bed.seed=3");
   bed_cmd->add_flag("--dry-run", bed.dry_run, "print what the bed would need (particles, memory, disk, time) and stop");
   bed_cmd->add_option("--export", bed.export_file,
                       "write the settled bed to this file: CSV (.csv, with .bonds.csv and .contacts.csv beside it) or a "

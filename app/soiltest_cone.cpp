@@ -48,6 +48,7 @@ ToolModel make_cone(const Scene& scene, const Cone& c, double side, double surfa
   cone.kn = scene.tool.kn;
   cone.ks = scene.tool.ks;
   cone.friction = scene.tool.friction;  // soil on steel, as the scene's tool
+  cone.rolling_friction = scene.tool.rolling_friction;
   return cone;
 }
 
