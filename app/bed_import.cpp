@@ -27,8 +27,8 @@ std::string slurp(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-// The file's spheres, checked against the scene: radius above zero, centre inside the bin, ids
-// unique; those above the bed height are trimmed. Returns the file's bonds (a data file's Bonds).
+// The file's spheres, checked against the scene: radius above zero, centre inside the bin (below
+// its walls' height where kept), ids unique; those above the bed height are trimmed if `trim`. Returns the file's bonds (a data file's Bonds).
 BedFile read_particles(const std::string& path, const BedSpec& spec, bool trim, Data& d, std::vector<std::size_t>& line_of) {
   BedFile f = read_bed_file(path);
   Particles& p = d.particles;
@@ -48,6 +48,10 @@ BedFile read_particles(const std::string& path, const BedSpec& spec, bool trim, 
     if (const auto [it, fresh] = seen.emplace(s.id, s.line); !fresh)
       fail_at(path, s.line, "id " + std::to_string(s.id + f.id_offset) + " again (first on line " + std::to_string(it->second) + ")");
     if (trim && x.z() > spec.height) continue;  // trimmed to the bed height
+    if (x.z() > spec.bin.wall_height)  // (kept: so it must be in the bin; found by fuzz_bed)
+      fail_at(path, s.line, "sphere " + std::to_string(s.id + f.id_offset) + " at height " + num(x.z()) +
+                             " m is above the bin's walls ([bin] wall_height " + num(spec.bin.wall_height) +
+                             " m); [bed] from_trim = \"height\" trims what lies above the bed");
     const Index k = p.add(x, s.radius, m.density, m.kn, m.ks, m.friction);
     p.id[k] = s.id;
     if (f.has_motion) {

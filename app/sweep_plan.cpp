@@ -10,6 +10,7 @@
 
 #include "app/scene.hpp"
 #include "app/sweep.hpp"
+#include "app/toml_table.hpp"
 #include "app/toml_overlay.hpp"
 
 namespace soilbin {
@@ -142,17 +143,9 @@ std::string case_overlay(const SweepSpec& spec, const SweepSetting& setting, std
   return toml::format(doc);
 }
 
-toml::value parse_sweep_file(const std::string& path) {
-  {
-    std::ifstream probe(path);
-    if (!probe) throw SceneError("[error] sweep " + path + ": cannot open the file");
-  }
-  try {
-    return toml::parse(path);
-  } catch (const toml::exception& e) {
-    throw SceneError("sweep " + path + " is not valid TOML:\n" + e.what());
-  }
-}
+// (the scene's reader: its UTF-8 check first, without which toml11 3.7 reads past its buffer on
+// some invalid sequences, found again here by fuzz_plan)
+toml::value parse_sweep_file(const std::string& path) { return toml_checked::parse_file(path, "sweep"); }
 
 // The sweep's own keys: its name, base scenes, seeds, mode and [set].
 void read_sweep_top(const toml::value& root, SweepSpec& spec) {
