@@ -298,6 +298,7 @@ inline void store_dashpots(const PairKernel& c, const Block& k, Mask4 touching, 
 }
 
 // The four pairs of block k. Returns how many bonds broke.
+template <bool Rolling>
 std::size_t pair_block(const PairKernel& c, const Block& k) {
   std::int32_t bond[4];
   Index ends_i[4], ends_j[4];
@@ -329,10 +330,10 @@ std::size_t pair_block(const PairKernel& c, const Block& k) {
                                         : load(c.shear + k.pair[0], c.shear + k.pair[1], c.shear + k.pair[2],
                                                c.shear + k.pair[3]));
   auto stored_bond = [&] { return load_bonds(*c.bonds, bond, bonded_bits); };
-  const avx2_law::PairOutput<Lane4, Mask4> out = avx2_law::pair_law(
+  const avx2_law::PairOutput<Lane4, Mask4> out = avx2_law::pair_law<Rolling>(
       body_a, body_b, delta, reach, dist2, touching, lane_mask(bonded_bits), bonded_bits != 0, contact, beam, shear, stored_bond,
       [&](const Lanes3& shear_after, Lane4 normal_after) { store_history(c, k, shear_after, normal_after); }, Lane4(c.dt),
-      c.rolling, Lane4(c.rolling_friction));
+      Lane4(c.rolling_friction));
   store_results(c, k, touching_bits | bonded_bits, raw(out.force_on_i), raw(out.torque_on_i), raw(out.torque_on_j));
   if (c.dashpot) store_dashpots(c, k, touching, touching_bits | bonded_bits, out, contact.normal_damping);
   return bonded_bits ? store_bonds(*c.bonds, bond, bonded_bits, bits(out.bond_holds), out.bond) : 0;
@@ -402,7 +403,7 @@ std::size_t pair_forces_avx2(const PairKernel& c, std::ptrdiff_t begin, std::ptr
   for (; at + 4 <= count; at += 4) {
     const Block block{{active[at], active[at + 1], active[at + 2], active[at + 3]},
                       active[at + 3] == active[at] + 3};
-    broke += pair_block(c, block);
+    broke += c.rolling ? pair_block<true>(c, block) : pair_block<false>(c, block);
   }
   for (; at < count; ++at) broke += pair_force(c, active[at]);
   return broke;

@@ -63,7 +63,8 @@ inline void pair_apart(const PairKernel& c, std::ptrdiff_t k) {
 }
 
 // Pair k's force (the law of sim/pair_law.inc, one pair); returns 1 if its bond broke this step.
-inline std::size_t pair_force(const PairKernel& c, std::ptrdiff_t k) {
+template <bool Rolling>
+inline std::size_t pair_force_of(const PairKernel& c, std::ptrdiff_t k) {
   using namespace scalar_law;
   const Kinematics& ka = c.kin[c.i[k]];
   const Kinematics& kb = c.kin[c.j[k]];
@@ -85,7 +86,7 @@ inline std::size_t pair_force(const PairKernel& c, std::ptrdiff_t k) {
   auto stored_bond = [&] {
     return BondLoad<double>{bl.normal_force[q], lanes(bl.shear_force[q]), bl.twist_moment[q], lanes(bl.bend_moment[q])};
   };
-  const PairOutput<double, bool> out = pair_law(
+  const PairOutput<double, bool> out = pair_law<Rolling>(
       a, b, delta, reach, dist2, touching, bonded, bonded,
       law_constants(law.contact), law_constants(law.beam),
       lanes(c.shear[k]), stored_bond,
@@ -93,7 +94,7 @@ inline std::size_t pair_force(const PairKernel& c, std::ptrdiff_t k) {
         c.shear[k] = vec(shear);
         c.normal_force[k] = normal;
       },
-      c.dt, c.rolling, c.rolling_friction);
+      c.dt, c.rolling_friction);
   PairResult& result = c.result[k];
   result.force_on_i = vec(out.force_on_i).cast<float>();
   result.torque_on_i = vec(out.torque_on_i).cast<float>();
@@ -114,6 +115,10 @@ inline std::size_t pair_force(const PairKernel& c, std::ptrdiff_t k) {
   c.bonds->twist_moment[q] = out.bond.twist;
   c.bonds->bend_moment[q] = vec(out.bond.bend);
   return 0;
+}
+
+inline std::size_t pair_force(const PairKernel& c, std::ptrdiff_t k) {
+  return c.rolling ? pair_force_of<true>(c, k) : pair_force_of<false>(c, k);
 }
 
 // The pair list is computed in chunks of this many pairs: a fixed split (a multiple of the

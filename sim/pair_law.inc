@@ -202,16 +202,16 @@ template <class L>
 // shear spring stored last step; a function that gives the bond's stored load (called only
 // where a lane is bonded, after the contact), and one that takes the contact's history to
 // store (the shear spring and the normal spring, zero where not touching) as soon as it is
-// known: fewer values live at a time. With `rolling`, touching lanes also take the rolling
+// known: fewer values live at a time. With `Rolling`, touching lanes also take the rolling
 // torque of coefficient `rolling_friction` (rolling_torque; R* from the two radii). The contact point, and a bond's centre, sit mid-way through the overlap (or, across a bond's
 // gap, mid-way through the gap).
-template <class L, class M, class StoredBond, class StoreHistory>
+template <bool Rolling = false, class L, class M, class StoredBond, class StoreHistory>
 [[gnu::always_inline]] inline PairOutput<L, M> pair_law(const Body<L>& a, const Body<L>& b, const V3<L>& delta,
                                                        L reach, L dist2, M touching, M bonded, bool any_bonded,
                                                        const ContactConstants<L>& contact_constants,
                                                        const BeamConstants<L>& beam, const V3<L>& shear,
                                                        const StoredBond& stored_bond,
-                                                       const StoreHistory& store_history, L dt, bool rolling = false,
+                                                       const StoreHistory& store_history, L dt,
                                                        L rolling_friction = L(0.0)) {
   const L dist = lane_sqrt(dist2);
   const V3<L> n = (L(1.0) / dist) * delta;
@@ -235,7 +235,7 @@ template <class L, class M, class StoredBond, class StoreHistory>
   out.force_on_i = f;
   out.torque_on_i = arm_i * n_cross_f + moment;
   out.torque_on_j = arm_j * n_cross_f - moment;
-  if (rolling) {  // (a branch of the one law: off, not one operation more)
+  if constexpr (Rolling) {  // (a branch of the one law, chosen when compiled: off, not one operation more)
     const L r_star = a.radius * b.radius / (a.radius + b.radius);
     const V3<L> roll = select(touching, rolling_torque(a.spin - b.spin, n, (rolling_friction * r_star) * contact.normal),
                               zero3<L>());
