@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -49,6 +50,13 @@ inline pid_t spawn(const std::vector<std::string>& args, rlim_t file_limit = 0, 
     _exit(127);
   }
   return pid;
+}
+
+// A file's inode (0: no such file): a checkpoint is a new file renamed into place, so a new
+// inode is a new checkpoint.
+inline ino_t file_inode(const std::filesystem::path& p) {
+  struct stat st {};
+  return ::stat(p.c_str(), &st) == 0 ? st.st_ino : 0;
 }
 
 // The child's exit code, or minus the signal that ended it.

@@ -20,11 +20,6 @@ using namespace soilbin::testing;
 
 namespace {
 
-ino_t inode_of(const fs::path& p) {
-  struct stat st {};
-  return ::stat(p.c_str(), &st) == 0 ? st.st_ino : 0;
-}
-
 // The travel (second column) of force.csv's last row.
 double last_travel(const std::string& csv) {
   const std::size_t row = csv.rfind('\n', csv.size() - 2) + 1;
@@ -68,7 +63,7 @@ TEST(DtMargin, AStepAboveTheMarginIsLoweredAndThePassStillEndsWhereItShould) {
   ino_t seen = 0;
   int checkpoints = 0;
   for (int k = 0; k < 120000 && checkpoints < 5; ++k) {
-    const ino_t now = inode_of(cut / "pass.sbck");
+    const ino_t now = file_inode(cut / "pass.sbck");
     if (now != 0 && now != seen) {
       seen = now;
       ++checkpoints;

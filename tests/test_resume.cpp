@@ -22,15 +22,6 @@
 namespace fs = std::filesystem;
 using namespace soilbin::testing;
 
-namespace {
-
-// The checkpoint file's inode (0: none yet).
-ino_t checkpoint_inode(const fs::path& p) {
-  struct stat st {};
-  return ::stat(p.c_str(), &st) == 0 ? st.st_ino : 0;
-}
-
-}  // namespace
 
 TEST(Resume, KilledRunResumesToTheSameBytes) {
   const fs::path root = fs::temp_directory_path() / "soilbin_resume";
@@ -53,13 +44,13 @@ TEST(Resume, KilledRunResumesToTheSameBytes) {
   const fs::path cut = root / "cut";
   std::mt19937 rng(20261217);
   for (int kill = 0; kill < 5; ++kill) {
-    const ino_t before = checkpoint_inode(cut / "pass.sbck");
+    const ino_t before = file_inode(cut / "pass.sbck");
     std::vector<std::string> args{exe, "run", scene.string(), "--quiet", "--threads", kill % 2 ? "2" : "1", "--out", cut.string()};
     if (kill > 0) args.push_back("--resume");
     const pid_t pid = spawn(args);
     bool killed = false;
     for (int k = 0; k < 60000 && !killed; ++k) {
-      const ino_t now = checkpoint_inode(cut / "pass.sbck");
+      const ino_t now = file_inode(cut / "pass.sbck");
       if (now != 0 && now != before) {  // (each checkpoint is a new file renamed into place)
         std::this_thread::sleep_for(std::chrono::milliseconds(std::uniform_int_distribution<int>(0, 60)(rng)));
         killed = ::kill(pid, SIGKILL) == 0;
