@@ -128,10 +128,9 @@ void read_contacts(const std::string& file, const BedFile& bed, const std::unord
     const double normal = t.number(r, 6);
     const bool pair = t.rows[r][0] == "pair";
     if (!pair && t.rows[r][0] != "wall") fail_at(file, t.line[r], "kind '" + t.rows[r][0] + "' is neither pair nor wall");
-    const Index i = sphere(r, 1);
-    if (i == trimmed || (pair && sphere(r, 2) == trimmed)) continue;
+    const Index i = sphere(r, 1), j = pair ? sphere(r, 2) : i;
+    if (i == trimmed || j == trimmed) continue;
     if (pair) {
-      const Index j = sphere(r, 2);
       const auto it = pair_at.find({std::min(i, j), std::max(i, j)});
       if (it == pair_at.end()) fail_at(file, t.line[r], "spheres " + t.rows[r][1] + " and " + t.rows[r][2] + " are not in reach of each other");
       d.pairs.shear[it->second] = shear;

@@ -23,10 +23,9 @@ inline LinearContact boundary_contact(const Damping& damping, const Particles& p
 
 // The rolling torque on particle k, of spin w, against a boundary that does not turn (a wall, a
 // translating tool): mu_r r kn overlap against w, its twist about n removed (sim/pair_law.inc,
-// rolling_torque; n from the particle to the boundary). Zero where the model is off.
-inline Vec3 boundary_rolling_torque(const Model& model, double mu_r, double radius, const Vec3& w, const Vec3& n,
+// rolling_torque; n from the particle to the boundary). The caller asks only where the model is on.
+inline Vec3 boundary_rolling_torque(const Model&, double mu_r, double radius, const Vec3& w, const Vec3& n,
                                     double normal_spring) {
-  if (!model.rolling.on()) return Vec3::Zero();
   using namespace scalar_law;
   return vec(rolling_torque(lanes(w), lanes(n), (mu_r * radius) * normal_spring));
 }

@@ -41,10 +41,9 @@ void tool_contact(const Model& model, const ToolModel& tool, const Particles& p,
   const Vec3 f = linear_contact_force(law, n_to_tool, overlap, v_rel, model.dt, shear, fn);
   PairResult res;
   res.force_on_i = f.cast<float>();
-  res.torque_on_i = (arm * n_to_tool.cross(f)).cast<float>();
-  if (model.rolling.on())
-    res.torque_on_i =
-        (arm * n_to_tool.cross(f) + boundary_rolling_torque(model, tool.rolling_friction, r, p.spin[k], n_to_tool, fn)).cast<float>();
+  Vec3 torque = arm * n_to_tool.cross(f);
+  if (model.rolling.on()) torque += boundary_rolling_torque(model, tool.rolling_friction, r, p.spin[k], n_to_tool, fn);
+  res.torque_on_i = torque.cast<float>();
   mine.particle.push_back(static_cast<Index>(k));
   mine.key.push_back(c.key());
   mine.shear.push_back(shear);

@@ -46,11 +46,10 @@ void compute_wall_forces(const Model& model, Data& d) {
     const LinearContact law = boundary_contact(model.damping, p, i, wall.kn, wall.ks, wall.friction);
     const Vec3 f = linear_contact_force(law, n, overlap, v_rel, model.dt, wc.shear[k], wc.normal_force[k]);
     out.force_on_i = f.cast<float>();
-    out.torque_on_i = (arm * n.cross(f)).cast<float>();
+    Vec3 torque = arm * n.cross(f);
     if (model.rolling.on())
-      out.torque_on_i = (arm * n.cross(f) + boundary_rolling_torque(model, wall.rolling_friction, p.radius[i], p.spin[i], n,
-                                                                    wc.normal_force[k]))
-                            .cast<float>();
+      torque += boundary_rolling_torque(model, wall.rolling_friction, p.radius[i], p.spin[i], n, wc.normal_force[k]);
+    out.torque_on_i = torque.cast<float>();
   }
   // Total force on each wall, summed serially in list order (few contacts, fixed order).
   d.wall_force.assign(model.walls.size(), Vec3::Zero());
